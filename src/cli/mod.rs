@@ -1,0 +1,53 @@
+//! The `beamplan` command line (see `shared/spec/SCENES.md` for the contract).
+
+mod shape;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Exit status for bad input (the contract's 2).
+pub const EXIT_BAD_INPUT: u8 = 2;
+
+/// Everything a command can fail with; each message says what to fix.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error(transparent)]
+    Shape(#[from] crate::beam::ShapeError),
+    #[error("cannot write the output: {0}")]
+    Output(#[from] std::io::Error),
+}
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "beamplan",
+    version,
+    about = "Plan quasi-static motions of planar elastic linear objects with the optimal beam"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Compute one beam shape in its local frame.
+    Shape(shape::ShapeArgs),
+}
+
+/// Parses the arguments, runs the command, and maps its outcome to the exit status.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Shape(args) => shape::run(&args),
+    };
+    match result {
+        Ok(code) => code,
+        // A reader that stopped early (`| head`) is not a failure.
+        Err(CliError::Output(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error}");
+            ExitCode::from(EXIT_BAD_INPUT)
+        }
+    }
+}

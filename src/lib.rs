@@ -1,0 +1,3 @@
+pub mod beam;
+pub mod cli;
+pub mod recording;
