@@ -1,3 +1,6 @@
 pub mod beam;
 pub mod cli;
 pub mod recording;
+pub mod scene;
+pub mod space;
+pub mod validity;

@@ -74,6 +74,17 @@ impl BeamModel {
         }
     }
 
+    /// Upper bounds of `max |f2|` and of `integral_0^1 |f2'| du` over `[0, 1]` (`max |f1|`
+    /// and `integral |f1'|` are 1 for both models: `f1` rises monotonically from 0 to 1).
+    /// Cubic: `f2 = u^3 - u^2` reaches -4/27 at u = 2/3, so `integral |f2'| = 8/27`. Koh-Liu:
+    /// measured by dense sampling and rounded up (`tests/configuration_space.rs` checks).
+    pub fn slope_basis_bounds(self) -> (f64, f64) {
+        match self {
+            BeamModel::KohLiu => (0.181, 0.366),
+            BeamModel::Cubic => (0.148_15, 0.296_3),
+        }
+    }
+
     /// `max over u in [0, 1] of |f1'(u)|` (Koh-Liu: `1 - cos` peaks at 2; cubic:
     /// `6u(1 - u)` peaks at 1.5).
     pub(crate) fn max_deflection_basis_slope(self) -> f64 {

@@ -272,6 +272,12 @@ impl Shape {
         ]
     }
 
+    /// `max |v''|` over the curve, in closed form: an upper bound of `|kappa|` and what
+    /// bounds the gap between the curve and the chord of two samples (`dx^2 / 8 max|v''|`).
+    pub fn max_second_derivative(&self) -> f64 {
+        slope_rate(self.model, self.delta, self.slope, self.span) / self.span
+    }
+
     /// `v(x)`.
     pub fn deflection(&self, x: f64) -> f64 {
         self.derivatives(x)[0]

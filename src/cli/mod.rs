@@ -1,5 +1,6 @@
 //! The `beamplan` command line (see `shared/spec/SCENES.md` for the contract).
 
+mod check;
 mod shape;
 
 use std::process::ExitCode;
@@ -14,6 +15,8 @@ pub const EXIT_BAD_INPUT: u8 = 2;
 pub enum CliError {
     #[error(transparent)]
     Shape(#[from] crate::beam::ShapeError),
+    #[error(transparent)]
+    Scene(#[from] crate::scene::SceneError),
     #[error("cannot write the output: {0}")]
     Output(#[from] std::io::Error),
 }
@@ -33,6 +36,8 @@ struct Cli {
 enum Command {
     /// Compute one beam shape in its local frame.
     Shape(shape::ShapeArgs),
+    /// Load a scene, describe it, and check its start and goal (exit 0 valid, 2 not).
+    Check(check::CheckArgs),
 }
 
 /// Parses the arguments, runs the command, and maps its outcome to the exit status.
@@ -40,6 +45,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Shape(args) => shape::run(&args),
+        Command::Check(args) => check::run(&args),
     };
     match result {
         Ok(code) => code,

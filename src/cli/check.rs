@@ -1,0 +1,85 @@
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::Args;
+
+use super::{CliError, EXIT_BAD_INPUT};
+use crate::scene::{Config, ObstacleKind, Scene};
+use crate::validity::ValidityChecker;
+
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// The scene file (TOML, see shared/spec/SCENES.md).
+    scene: PathBuf,
+}
+
+/// Loads the scene, describes it, and checks its start and goal: exit 0 when both are
+/// valid, 2 when the file is bad or either is invalid.
+pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
+    let scene = Scene::load(&args.scene)?;
+    describe(&scene);
+    let mut checker = ValidityChecker::new(&scene)?;
+    let mut ok = true;
+    for (name, q) in [("start", scene.start), ("goal", scene.goal)] {
+        match checker.check_state(&q) {
+            Ok(()) => println!("{name} {}: valid", format_config(&q)),
+            Err(why) => {
+                ok = false;
+                println!("{name} {}: INVALID: {why}", format_config(&q));
+            }
+        }
+    }
+    Ok(if ok {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(EXIT_BAD_INPUT)
+    })
+}
+
+fn format_config(q: &Config) -> String {
+    let [x, y, t, d, p] = q.to_array();
+    format!("[{x}, {y}, {t}, {d}, {p}]")
+}
+
+fn describe(scene: &Scene) {
+    println!("scene \"{}\" ({})", scene.name, scene.path.display());
+    if let Some(d) = &scene.description {
+        println!("  {d}");
+    }
+    let w = &scene.workspace;
+    println!("workspace [{}, {}] x [{}, {}]", w.min.x, w.max.x, w.min.y, w.max.y);
+    let o = &scene.object;
+    println!(
+        "object: {} {}, length {}, radius {}, {} samples, delta in [{}, {}], phi in [{}, {}]",
+        if o.extensible { "extensible" } else { "inextensible" },
+        o.model,
+        o.length,
+        o.radius,
+        o.samples,
+        o.delta.min,
+        o.delta.max,
+        o.phi.min,
+        o.phi.max
+    );
+    println!("obstacles: {}", scene.obstacles.len());
+    for obstacle in &scene.obstacles {
+        let what = match &obstacle.kind {
+            ObstacleKind::Circle { center, radius } => format!("circle at ({}, {}), radius {radius}", center.x, center.y),
+            ObstacleKind::Rectangle {
+                center,
+                half_extents,
+                angle,
+            } => format!(
+                "rectangle at ({}, {}), half extents {} x {}, angle {angle}",
+                center.x, center.y, half_extents[0], half_extents[1]
+            ),
+            ObstacleKind::Polygon { vertices } => format!("polygon of {} vertices", vertices.len()),
+        };
+        println!("  [{}] {what}", obstacle.index);
+    }
+    let p = &scene.planner;
+    println!(
+        "planner: {}, seed {}, time limit {} s, resolution {}",
+        p.algorithm, p.seed, p.time_limit, p.resolution
+    );
+}

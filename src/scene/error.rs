@@ -1,0 +1,76 @@
+use std::path::PathBuf;
+
+use thiserror::Error;
+
+/// What is wrong with one value of a scene file.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Problem {
+    #[error("must be a finite number, not {0}")]
+    NonFinite(f64),
+    #[error("must be greater than 0, not {0}")]
+    NotPositive(f64),
+    #[error("must be at least 0, not {0}")]
+    Negative(f64),
+    #[error("must be at least {min}, not {value}")]
+    TooSmall { value: f64, min: f64 },
+    #[error("a range [min, max] needs min <= max, not [{0}, {1}]")]
+    InvertedRange(f64, f64),
+    #[error("the bounds [[{0}, {1}], [{2}, {3}]] enclose no area: the max corner must exceed the min corner in x and y")]
+    EmptyBounds(f64, f64, f64, f64),
+    #[error("a polygon needs at least 3 vertices, not {0}")]
+    TooFewVertices(usize),
+    #[error("the polygon intersects itself: edge {0} (from vertex {0}) meets edge {1}; give the vertices in order around a simple polygon")]
+    SelfIntersecting(usize, usize),
+    #[error("the polygon has no area (its vertices are collinear or repeated)")]
+    Degenerate,
+    #[error("an obstacle needs exactly one of `circle`, `rectangle` or `polygon`, not {0}")]
+    ShapeCount(usize),
+    #[error("{value} is outside the scene's {range} range [{min}, {max}]")]
+    OutsideRange {
+        value: f64,
+        range: &'static str,
+        min: f64,
+        max: f64,
+    },
+    #[error("{0}")]
+    Shape(#[from] crate::beam::ShapeError),
+    #[error("the model \"elastica\" (exact large deflection) is not available yet; use \"koh-liu\" or \"cubic\"")]
+    ElasticaUnavailable,
+    #[error("unknown model \"{0}\": use \"koh-liu\" or \"cubic\"")]
+    UnknownModel(String),
+    #[error("unknown planner \"{0}\": use one of {list}", list = crate::scene::PLANNERS.join(", "))]
+    UnknownPlanner(String),
+}
+
+/// A scene file that cannot be used, with where and why.
+#[derive(Debug, Error)]
+pub enum SceneError {
+    #[error("cannot read the scene file {path}: {source}")]
+    Read {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// The TOML itself, a missing key, an unknown key or a wrong type (toml's message
+    /// names the line, column and key).
+    #[error("{path}: {message}")]
+    Syntax { path: PathBuf, message: String },
+    #[error("{path}:{line}:{column}: `{key}` {problem}")]
+    Invalid {
+        path: PathBuf,
+        line: usize,
+        column: usize,
+        key: String,
+        problem: Problem,
+    },
+}
+
+impl SceneError {
+    /// The problem with a value, when the file parsed.
+    pub fn problem(&self) -> Option<&Problem> {
+        match self {
+            SceneError::Invalid { problem, .. } => Some(problem),
+            _ => None,
+        }
+    }
+}

@@ -1,0 +1,152 @@
+//! Scene loading: every shipped scene loads with a valid start and goal, and every kind of
+//! bad input is a typed error that names the file, position and key.
+
+use std::path::Path;
+
+use beamplan::scene::{Problem, Scene, SceneError};
+use beamplan::validity::ValidityChecker;
+
+const VALID: &str = r#"
+name = "test"
+[workspace]
+bounds = [[0.0, 0.0], [4.0, 3.0]]
+[object]
+length = 1.0
+radius = 0.01
+delta = [-0.5, 0.5]
+phi = [-1.0, 1.0]
+[[obstacles]]
+circle = { center = [2.0, 1.5], radius = 0.3 }
+[query]
+start = [0.3, 1.5, 0.0, 0.0, 0.0]
+goal = [3.2, 2.5, 0.0, 0.2, 0.5]
+"#;
+
+fn parse(text: &str) -> Result<Scene, SceneError> {
+    Scene::parse(Path::new("bad.toml"), text)
+}
+
+/// The error of `VALID` with `from` replaced by `to`.
+fn error_with(from: &str, to: &str) -> SceneError {
+    assert!(VALID.contains(from), "{from}");
+    parse(&VALID.replacen(from, to, 1)).expect_err(to)
+}
+
+fn assert_invalid<'a>(error: &'a SceneError, key: &str, line: usize) -> &'a Problem {
+    let message = error.to_string();
+    match error {
+        SceneError::Invalid {
+            key: k, line: l, problem, ..
+        } => {
+            assert_eq!(k, key, "{message}");
+            assert_eq!(*l, line, "{message}");
+            assert!(message.starts_with(&format!("bad.toml:{line}:")), "{message}");
+            problem
+        }
+        other => panic!("expected an invalid value, got {other}"),
+    }
+}
+
+#[test]
+fn every_shipped_scene_loads_with_a_valid_start_and_goal() {
+    let mut count = 0;
+    for entry in std::fs::read_dir("scenes").unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+            assert!(scene.description.is_some(), "{} has no description", path.display());
+            let mut checker = ValidityChecker::new(&scene).unwrap();
+            for q in [scene.start, scene.goal] {
+                checker.check_state(&q).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            }
+            count += 1;
+        }
+    }
+    assert!(count >= 8, "only {count} scenes");
+}
+
+#[test]
+fn a_valid_scene_gets_its_defaults() {
+    let scene = parse(VALID).unwrap();
+    assert_eq!(scene.object.samples, 64);
+    assert!(!scene.object.extensible);
+    assert_eq!(scene.planner.algorithm, "rrt-connect");
+    assert_eq!(scene.planner.resolution, 0.01);
+    assert_eq!(scene.obstacles.len(), 1);
+}
+
+#[test]
+fn syntax_missing_keys_unknown_keys_and_wrong_types_name_the_line() {
+    for (from, to, needle) in [
+        ("name = \"test\"\n", "", "name"),
+        ("length = 1.0", "length = \"long\"", "length"),
+        ("radius = 0.01", "radius = 0.01\ncolour = 3", "colour"),
+        ("[query]", "[quary]", "quary"),
+        ("bounds = [[0.0, 0.0], [4.0, 3.0]]", "bounds = [[0.0, 0.0], [4.0, 3.0]", "line"),
+    ] {
+        let e = error_with(from, to);
+        let message = e.to_string();
+        assert!(matches!(e, SceneError::Syntax { .. }), "{message}");
+        assert!(message.starts_with("bad.toml: "), "{message}");
+        assert!(message.contains(needle), "{message} lacks {needle}");
+        assert!(message.contains("line"), "{message} has no line");
+    }
+}
+
+#[test]
+fn bad_values_are_typed_errors_at_their_line() {
+    let e = error_with("radius = 0.3", "radius = -0.3");
+    assert_eq!(assert_invalid(&e, "obstacles[0].circle.radius", 11), &Problem::NotPositive(-0.3));
+    let e = error_with("radius = 0.01", "radius = -0.01");
+    assert_eq!(assert_invalid(&e, "object.radius", 7), &Problem::Negative(-0.01));
+    let e = error_with("length = 1.0", "length = 0.0");
+    assert_eq!(assert_invalid(&e, "object.length", 6), &Problem::NotPositive(0.0));
+    let e = error_with("delta = [-0.5, 0.5]", "delta = [0.5, -0.5]");
+    assert_eq!(assert_invalid(&e, "object.delta", 8), &Problem::InvertedRange(0.5, -0.5));
+    let e = error_with("[4.0, 3.0]]", "[0.0, 3.0]]");
+    assert!(matches!(assert_invalid(&e, "workspace.bounds", 4), Problem::EmptyBounds(..)));
+    let e = error_with("length = 1.0", "length = nan");
+    assert!(matches!(assert_invalid(&e, "object.length", 6), Problem::NonFinite(v) if v.is_nan()));
+    let e = error_with("[0.3, 1.5, 0.0, 0.0, 0.0]", "[0.3, inf, 0.0, 0.0, 0.0]");
+    assert!(matches!(assert_invalid(&e, "query.start", 13), Problem::NonFinite(_)));
+    let e = error_with("[3.2, 2.5, 0.0, 0.2, 0.5]", "[3.2, 2.5, 0.0, 0.7, 0.5]");
+    assert!(matches!(assert_invalid(&e, "query.goal", 14), Problem::OutsideRange { range: "object.delta", .. }));
+    let e = error_with("[3.2, 2.5, 0.0, 0.2, 0.5]", "[3.2, 2.5, 0.0, 0.2, 1.5]");
+    assert!(matches!(assert_invalid(&e, "query.goal", 14), Problem::OutsideRange { range: "object.phi", .. }));
+    let e = error_with("phi = [-1.0, 1.0]", "phi = [-1.0, 1.0]\nsamples = 1");
+    assert!(matches!(assert_invalid(&e, "object.samples", 10), Problem::TooSmall { .. }));
+    let e = error_with("phi = [-1.0, 1.0]", "phi = [-1.0, 1.0]\nmodel = \"elastica\"");
+    assert_eq!(assert_invalid(&e, "object.model", 10), &Problem::ElasticaUnavailable);
+    let e = error_with("phi = [-1.0, 1.0]", "phi = [-1.0, 1.0]\nmodel = \"spline\"");
+    assert!(matches!(assert_invalid(&e, "object.model", 10), Problem::UnknownModel(_)));
+    let e = error_with("goal = [3.2, 2.5, 0.0, 0.2, 0.5]", "goal = [3.2, 2.5, 0.0, 0.2, 0.5]\n[planner]\nalgorithm = \"a-star\"");
+    assert!(matches!(assert_invalid(&e, "planner.algorithm", 16), Problem::UnknownPlanner(_)));
+    let e = error_with("goal = [3.2, 2.5, 0.0, 0.2, 0.5]", "goal = [3.2, 2.5, 0.0, 0.2, 0.5]\n[planner]\ntime_limit = -1.0");
+    assert!(matches!(assert_invalid(&e, "planner.time_limit", 16), Problem::NotPositive(_)));
+}
+
+#[test]
+fn bad_obstacles_are_typed_errors() {
+    let obstacle = "circle = { center = [2.0, 1.5], radius = 0.3 }";
+    let with = |to: &str| error_with(obstacle, to);
+    let e = with("polygon = [[0.0, 0.0], [1.0, 0.0]]");
+    assert_eq!(assert_invalid(&e, "obstacles[0].polygon", 11), &Problem::TooFewVertices(2));
+    let e = with("polygon = [[0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 1.0]]");
+    assert!(matches!(assert_invalid(&e, "obstacles[0].polygon", 11), Problem::SelfIntersecting(0, 2)));
+    let e = with("polygon = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]");
+    assert_eq!(assert_invalid(&e, "obstacles[0].polygon", 11), &Problem::Degenerate);
+    let e = with("rectangle = { center = [1.0, 1.0], half_extents = [0.0, 0.2] }");
+    assert_eq!(assert_invalid(&e, "obstacles[0].rectangle.half_extents", 11), &Problem::NotPositive(0.0));
+    let e = with("circle = { center = [2.0, 1.5], radius = 0.3 }\npolygon = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]");
+    assert_eq!(assert_invalid(&e, "obstacles[0]", 11), &Problem::ShapeCount(2));
+    let e = with("");
+    assert_eq!(assert_invalid(&e, "obstacles[0]", 11), &Problem::ShapeCount(0));
+    let e = with("circle = { center = [2.0, 1.5], radius = 0.3, colour = 1 }");
+    assert!(matches!(e, SceneError::Syntax { .. }), "{e}");
+}
+
+#[test]
+fn a_missing_file_names_the_path() {
+    let e = Scene::load(Path::new("scenes/no-such-scene.toml")).unwrap_err();
+    assert!(e.to_string().contains("scenes/no-such-scene.toml"), "{e}");
+}
