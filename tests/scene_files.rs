@@ -138,9 +138,9 @@ fn bad_obstacles_are_typed_errors() {
     let e = with("rectangle = { center = [1.0, 1.0], half_extents = [0.0, 0.2] }");
     assert_eq!(assert_invalid(&e, "obstacles[0].rectangle.half_extents", 11), &Problem::NotPositive(0.0));
     let e = with("circle = { center = [2.0, 1.5], radius = 0.3 }\npolygon = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]");
-    assert_eq!(assert_invalid(&e, "obstacles[0]", 11), &Problem::ShapeCount(2));
+    assert_eq!(assert_invalid(&e, "obstacles[0]", 10), &Problem::ShapeCount(2));
     let e = with("");
-    assert_eq!(assert_invalid(&e, "obstacles[0]", 11), &Problem::ShapeCount(0));
+    assert_eq!(assert_invalid(&e, "obstacles[0]", 10), &Problem::ShapeCount(0));
     let e = with("circle = { center = [2.0, 1.5], radius = 0.3, colour = 1 }");
     assert!(matches!(e, SceneError::Syntax { .. }), "{e}");
 }
