@@ -162,23 +162,24 @@ impl<'s> ValidityChecker<'s> {
             let obstacle = &self.scene.obstacles[leaf as usize];
             // Pieces farther than this can neither collide nor lower the margin.
             let near = obstacle.aabb().loosened(required + margin);
+            let mut closest = f64::INFINITY;
             for (c, chunk) in self.chunks.iter().enumerate() {
                 if !chunk.intersects(&near) {
                     continue;
                 }
                 let first = c * CHUNK;
                 for i in first..(first + CHUNK).min(last) {
-                    let clearance = obstacle.distance_to_segment(&self.world[i], &self.world[i + 1]);
-                    if clearance <= required {
-                        return Err(Invalidity::Collision {
-                            obstacle: obstacle.index,
-                            clearance,
-                            required,
-                        });
-                    }
-                    margin = margin.min(clearance - required);
+                    closest = closest.min(obstacle.distance_to_segment(&self.world[i], &self.world[i + 1]));
                 }
             }
+            if closest <= required {
+                return Err(Invalidity::Collision {
+                    obstacle: obstacle.index,
+                    clearance: closest,
+                    required,
+                });
+            }
+            margin = margin.min(closest - required);
         }
         Ok(margin)
     }

@@ -59,3 +59,4 @@ pub fn reference_energy(shape: &Shape) -> f64 {
         1e-14,
     )
 }
+pub mod scenes;

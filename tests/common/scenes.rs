@@ -1,0 +1,38 @@
+//! Small scenes for hand-computed checks.
+#![allow(dead_code)]
+
+use std::path::Path;
+
+use beamplan::scene::Scene;
+
+/// A 4 x 3 workspace, a straight-start object of length 1 with `object` extra keys, the
+/// given obstacle tables, start and goal left and right.
+pub fn scene(object: &str, obstacles: &str) -> Scene {
+    let text = format!(
+        r#"
+name = "hand"
+[workspace]
+bounds = [[0.0, 0.0], [4.0, 3.0]]
+[object]
+length = 1.0
+delta = [-0.9, 0.9]
+phi = [-1.2, 1.2]
+{object}
+{obstacles}
+[query]
+start = [0.2, 0.2, 0.0, 0.0, 0.0]
+goal = [2.8, 0.2, 0.0, 0.0, 0.0]
+"#
+    );
+    Scene::parse(Path::new("hand.toml"), &text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+pub fn shipped() -> Vec<Scene> {
+    let mut paths: Vec<_> = std::fs::read_dir("scenes")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    paths.sort();
+    paths.iter().map(|p| Scene::load(p).unwrap()).collect()
+}
