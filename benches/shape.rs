@@ -3,7 +3,7 @@
 use std::hint::black_box;
 
 use beamplan::beam::{Beam, BeamModel, Point, ShapeSampler};
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -22,7 +22,11 @@ fn shapes(c: &mut Criterion) {
         let mut points: Vec<Point> = Vec::with_capacity(64);
         for extensible in [false, true] {
             let beam = Beam::new(model, 1.0, extensible).unwrap();
-            let name = if extensible { "extensible_64" } else { "inextensible_64" };
+            let name = if extensible {
+                "extensible_64"
+            } else {
+                "inextensible_64"
+            };
             let mut i = 0;
             c.bench_function(&format!("shape/{model}/{name}"), |b| {
                 b.iter(|| {
@@ -35,7 +39,10 @@ fn shapes(c: &mut Criterion) {
             });
         }
         let beam = Beam::new(model, 1.0, false).unwrap();
-        let prepared: Vec<_> = inputs.iter().map(|&(d, p)| beam.shape(d, p).unwrap()).collect();
+        let prepared: Vec<_> = inputs
+            .iter()
+            .map(|&(d, p)| beam.shape(d, p).unwrap())
+            .collect();
         let mut i = 0;
         c.bench_function(&format!("shape/{model}/curvature_energy"), |b| {
             b.iter(|| {

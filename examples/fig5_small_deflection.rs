@@ -65,6 +65,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     let path = recording.finish()?;
-    println!("recording: {} (open with `rerun {}`)", path.display(), path.display());
+    println!(
+        "recording: {} (open with `rerun {}`)",
+        path.display(),
+        path.display()
+    );
     Ok(())
 }

@@ -1,34 +1,75 @@
-use beamplan::beam::*;
+//! The table behind `beam::quadrature`'s choice of rule: for random shapes, the relative
+//! error of each composite rule (2^level panels of 16 Gauss-Legendre nodes) against the
+//! finest, bucketed by the slope rate `max|w'|`. Pass `energy` to tabulate the curvature
+//! energy instead of the arc length.
+//!
+//! Run: `cargo run --release --example quadrature_calibration [-- energy]`
+
+use beamplan::beam::BeamModel;
+use beamplan::beam::quadrature::{self, MAX_LEVEL, Rule};
 use rand::{Rng, SeedableRng};
+
+const BUCKETS: usize = 40;
+
+/// The arc length (or energy) of the extensible shape `L = 1`, `delta = d`, `tan phi = s`.
+fn integral(rule: &Rule, d: f64, s: f64, energy: bool) -> f64 {
+    rule.integrate(|n| {
+        let p = d * n.d1 + s * n.d2;
+        let r2 = 1.0 + p * p;
+        if energy {
+            let q = d * n.dd1 + s * n.dd2;
+            q * q / (r2 * r2 * r2.sqrt())
+        } else {
+            r2.sqrt()
+        }
+    })
+}
+
 fn main() {
+    let energy = std::env::args().nth(1).is_some_and(|a| a == "energy");
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-    // max error per (rate bucket, level)
-    let mut worst = vec![[0.0f64; 9]; 40];
-    for _ in 0..20000 {
-        let model = if rng.random_bool(0.5) { BeamModel::Cubic } else { BeamModel::KohLiu };
-        let span = 1.0;
+    let mut worst = vec![[0.0f64; MAX_LEVEL]; BUCKETS];
+    for _ in 0..20_000 {
+        let model = if rng.random_bool(0.5) {
+            BeamModel::Cubic
+        } else {
+            BeamModel::KohLiu
+        };
         let d: f64 = rng.random_range(-3.0..3.0);
-        let phi: f64 = rng.random_range(-1.55..1.55);
-        let s = phi.tan();
-        let shape = Beam::new(model, span, true).unwrap().shape(d, phi).unwrap();
-        let reference = shape.arc_length_between(0.0, 1.0); // placeholder replaced below
-        let _ = reference;
-        // reference: level 8 composite of own rule is fine for rates < 300
-        let r8 = quadrature::rule(model, 8);
-        let arc = |r: &quadrature::Rule| -> f64 { (0..r.weights.len()).map(|k| { let p = d * r.d1[k] + s * r.d2[k]; r.weights[k] * (1.0 + p*p).sqrt() }).sum() };
-        let refv = arc(r8);
-        let en = |r: &quadrature::Rule| -> f64 { (0..r.weights.len()).map(|k| { let p = d * r.d1[k] + s * r.d2[k]; let q = d * r.dd1[k] + s * r.dd2[k]; let r2 = 1.0 + p*p; r.weights[k] * q*q / (r2*r2*r2.sqrt()) }).sum() };
-        let refe = en(r8);
+        let s = rng.random_range(-1.55f64..1.55).tan();
         let rate = model.max_slope_rate(d, s);
-        if rate > 300.0 { continue; }
-        let bucket = ((rate.log2() * 4.0).floor().max(0.0) as usize).min(39);
-        for level in 0..8 {
-            let e = if std::env::var("ENERGY").is_ok() { (en(quadrature::rule(model, level)) - refe).abs() / refe.max(1e-300) } else { (arc(quadrature::rule(model, level)) - refv).abs() / refv };
-            worst[bucket][level] = worst[bucket][level].max(e);
+        let reference = integral(quadrature::rule(model, MAX_LEVEL), d, s, energy);
+        if rate > 200.0 || reference == 0.0 {
+            continue;
+        }
+        let bucket = ((rate.log2() * 4.0).floor().max(0.0) as usize).min(BUCKETS - 1);
+        for (level, w) in worst[bucket].iter_mut().enumerate() {
+            let e = (integral(quadrature::rule(model, level), d, s, energy) - reference).abs()
+                / reference;
+            *w = w.max(e);
         }
     }
-    for (b, w) in worst.iter().enumerate() {
-        if w[0] == 0.0 { continue; }
-        println!("rate <= {:7.2}: {}", 2f64.powf((b + 1) as f64 / 4.0), w[..8].iter().map(|e| format!("{e:8.1e}")).collect::<Vec<_>>().join(" "));
+    println!(
+        "worst relative error of the {} by rule level",
+        if energy {
+            "curvature energy"
+        } else {
+            "arc length"
+        }
+    );
+    println!(
+        "{:>16} {}",
+        "slope rate",
+        (0..MAX_LEVEL)
+            .map(|l| format!("{l:>8}"))
+            .collect::<String>()
+    );
+    for (b, w) in worst.iter().enumerate().filter(|(_, w)| w[0] > 0.0) {
+        let rate = 2f64.powf((b + 1) as f64 / 4.0);
+        println!(
+            "{:>16}{}",
+            format!("<= {rate:.2}"),
+            w.iter().map(|e| format!("{e:>9.1e}")).collect::<String>()
+        );
     }
 }

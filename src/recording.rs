@@ -19,7 +19,9 @@ pub enum RecordingError {
         #[source]
         source: rerun::RecordingStreamError,
     },
-    #[error("cannot finish the recording {path}: {reason}; the previous file, if any, is untouched")]
+    #[error(
+        "cannot finish the recording {path}: {reason}; the previous file, if any, is untouched"
+    )]
     Finish { path: PathBuf, reason: String },
 }
 
@@ -64,7 +66,10 @@ impl FileRecording {
             path: self.path.clone(),
             reason,
         };
-        let flushed = self.stream.flush_blocking().map_err(|e| fail(e.to_string()));
+        let flushed = self
+            .stream
+            .flush_blocking()
+            .map_err(|e| fail(e.to_string()));
         drop(self.stream);
         let result = flushed.and_then(|()| {
             std::fs::rename(&self.temporary, &self.path).map_err(|e| fail(e.to_string()))
@@ -78,6 +83,8 @@ impl FileRecording {
 
 /// `dir/.name.tmp-PID`: same directory (so the rename is atomic), hidden, per process.
 pub(crate) fn temporary_path(path: &Path) -> PathBuf {
-    let name = path.file_name().map_or_else(|| "output".into(), |n| n.to_string_lossy());
+    let name = path
+        .file_name()
+        .map_or_else(|| "output".into(), |n| n.to_string_lossy());
     path.with_file_name(format!(".{name}.tmp-{}", std::process::id()))
 }

@@ -35,7 +35,11 @@ impl ConfigSpace {
     /// (theta0, in `[-pi, pi)`) and the scene's delta and phi ranges.
     pub fn sample(&self, rng: &mut impl Rng) -> Config {
         let range = |i: Interval, rng: &mut dyn rand::RngCore| {
-            if i.width() > 0.0 { rng.random_range(i.min..=i.max) } else { i.min }
+            if i.width() > 0.0 {
+                rng.random_range(i.min..=i.max)
+            } else {
+                i.min
+            }
         };
         let (min, max) = (self.workspace.min, self.workspace.max);
         Config {
@@ -73,7 +77,11 @@ impl ConfigSpace {
     /// `0.18 l dtan(phi)` (max |f2|), weighted here as `l / 4` per radian.
     pub fn distance(&self, a: &Config, b: &Config) -> f64 {
         let (ea, eb) = (self.embed(a), self.embed(b));
-        ea.iter().zip(&eb).map(|(u, v)| (u - v) * (u - v)).sum::<f64>().sqrt()
+        ea.iter()
+            .zip(&eb)
+            .map(|(u, v)| (u - v) * (u - v))
+            .sum::<f64>()
+            .sqrt()
     }
 
     /// `[x0, y0, l cos theta0, l sin theta0, delta, l phi / 4]`: a point of R^6 whose

@@ -15,7 +15,7 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::beam::{Beam, Point, ShapeError, ShapeSampler};
 use crate::scene::{Config, Scene, Workspace};
-use crate::space::{wrap_angle, ConfigSpace};
+use crate::space::{ConfigSpace, wrap_angle};
 
 /// Segments per bounding box of the curve's narrow phase.
 const CHUNK: usize = 8;
@@ -25,7 +25,9 @@ const CHUNK: usize = 8;
 pub enum Invalidity {
     #[error("no beam shape: {0}")]
     Shape(#[from] ShapeError),
-    #[error("the object leaves the workspace on its {side} side (clearance {clearance:.6} needs > {required:.6})")]
+    #[error(
+        "the object leaves the workspace on its {side} side (clearance {clearance:.6} needs > {required:.6})"
+    )]
     OutOfBounds {
         side: &'static str,
         clearance: f64,
@@ -155,7 +157,8 @@ impl<'s> ValidityChecker<'s> {
         let last = self.world.len() - 1;
         for first in (0..last).step_by(CHUNK) {
             let end = (first + CHUNK).min(last);
-            self.chunks.push(Aabb::from_points(self.world[first..=end].iter().copied()));
+            self.chunks
+                .push(Aabb::from_points(self.world[first..=end].iter().copied()));
         }
         let query = curve.loosened(required + margin);
         for leaf in self.bvh.intersect_aabb(&query) {
@@ -169,7 +172,8 @@ impl<'s> ValidityChecker<'s> {
                 }
                 let first = c * CHUNK;
                 for i in first..(first + CHUNK).min(last) {
-                    closest = closest.min(obstacle.distance_to_segment(&self.world[i], &self.world[i + 1]));
+                    closest = closest
+                        .min(obstacle.distance_to_segment(&self.world[i], &self.world[i + 1]));
                 }
             }
             if closest <= required {
@@ -222,7 +226,10 @@ impl<'s> ValidityChecker<'s> {
         let (reach, d_span) = if object.extensible {
             (l + delta_max + slope_max * l * f2_max, 0.0)
         } else {
-            (l, (d_delta + l * f2_variation * d_slope) * l / (l - delta_max))
+            (
+                l,
+                (d_delta + l * f2_variation * d_slope) * l / (l - delta_max),
+            )
         };
         translation + turn * reach + d_span + d_delta + (l * d_slope + slope_max * d_span) * f2_max
     }
@@ -317,7 +324,9 @@ fn bounds_margin(w: &Workspace, curve: &Aabb, required: f64) -> Result<f64, Inva
         ("right", w.max.x - curve.maxs.x),
         ("top", w.max.y - curve.maxs.y),
     ];
-    let (side, clearance) = sides.into_iter().fold(("", f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+    let (side, clearance) = sides
+        .into_iter()
+        .fold(("", f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
     if clearance > required {
         Ok(clearance - required)
     } else {

@@ -5,7 +5,7 @@ mod common;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use beamplan::beam::{
-    discrete_curvature_energy, Beam, BeamModel, Shape, ShapeError, ShapeSampler, Spacing,
+    Beam, BeamModel, Shape, ShapeError, ShapeSampler, Spacing, discrete_curvature_energy,
 };
 use proptest::prelude::*;
 
@@ -135,12 +135,21 @@ fn cubic_equals_eq32_for_the_fig5_loads() {
 #[test]
 fn koh_liu_departs_from_the_cubic_as_the_errata_state() {
     let compare = |delta: f64, slope: f64| {
-        let kl = Beam::new(BeamModel::KohLiu, 1.0, true).unwrap().shape(delta, slope.atan()).unwrap();
-        let cu = Beam::new(BeamModel::Cubic, 1.0, true).unwrap().shape(delta, slope.atan()).unwrap();
+        let kl = Beam::new(BeamModel::KohLiu, 1.0, true)
+            .unwrap()
+            .shape(delta, slope.atan())
+            .unwrap();
+        let cu = Beam::new(BeamModel::Cubic, 1.0, true)
+            .unwrap()
+            .shape(delta, slope.atan())
+            .unwrap();
         let deviation = (0..=1000)
             .map(|k| (kl.deflection(k as f64 / 1000.0) - cu.deflection(k as f64 / 1000.0)).abs())
             .fold(0.0, f64::max);
-        (deviation / delta.abs(), kl.small_slope_energy() / cu.small_slope_energy())
+        (
+            deviation / delta.abs(),
+            kl.small_slope_energy() / cu.small_slope_energy(),
+        )
     };
     let [d, s] = eq32(0.1, 1.0);
     let (deviation, ratio) = compare(d, s);
@@ -148,10 +157,16 @@ fn koh_liu_departs_from_the_cubic_as_the_errata_state() {
     assert!((1.02..1.026).contains(&ratio), "energy ratio {ratio}");
     // Pure end force P: delta = -P/3, slope = -P/2.
     let (_, ratio) = compare(-1.0 / 3.0, -0.5);
-    assert!((1.15..1.17).contains(&ratio), "end force energy ratio {ratio}");
+    assert!(
+        (1.15..1.17).contains(&ratio),
+        "end force energy ratio {ratio}"
+    );
     // Pure end moment: delta = -M/2, slope = -M.
     let (deviation, ratio) = compare(-0.05, -0.1);
-    assert!(deviation < 1e-13 && (ratio - 1.0).abs() < 1e-12, "{deviation} {ratio}");
+    assert!(
+        deviation < 1e-13 && (ratio - 1.0).abs() < 1e-12,
+        "{deviation} {ratio}"
+    );
 }
 
 #[test]
@@ -161,7 +176,9 @@ fn inextensible_arc_length_equals_length() {
             let beam = Beam::new(model, length, false).unwrap();
             for i in -19..=19 {
                 for j in -15..=15 {
-                    let shape = beam.shape(0.05 * i as f64 * length, 0.1 * j as f64).unwrap();
+                    let shape = beam
+                        .shape(0.05 * i as f64 * length, 0.1 * j as f64)
+                        .unwrap();
                     let arc = common::reference_arc_length(&shape);
                     assert_close(arc, length, 1e-10 * length, "reference arc length");
                     assert_close(shape.arc_length(), length, 1e-13 * length, "own arc length");
@@ -191,20 +208,31 @@ fn span_is_monotone_in_deflection_away_from_its_maximum() {
             let peak = spans
                 .iter()
                 .enumerate()
-                .max_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
+                .max_by(|a, b| a.1.1.total_cmp(&b.1.1))
                 .unwrap()
                 .0;
             for w in spans[..=peak].windows(2) {
-                assert!(w[1].1 > w[0].1, "{model} phi {phi}: not rising at delta {}", w[1].0);
+                assert!(
+                    w[1].1 > w[0].1,
+                    "{model} phi {phi}: not rising at delta {}",
+                    w[1].0
+                );
             }
             for w in spans[peak..].windows(2) {
-                assert!(w[1].1 < w[0].1, "{model} phi {phi}: not falling at delta {}", w[1].0);
+                assert!(
+                    w[1].1 < w[0].1,
+                    "{model} phi {phi}: not falling at delta {}",
+                    w[1].0
+                );
             }
             let delta_max = spans[peak].0;
             if phi == 0.0 {
                 assert_eq!(delta_max, 0.0);
             } else {
-                assert!(delta_max * phi > 0.0 && delta_max.abs() < phi.sin().abs(), "{model} phi {phi}: peak at {delta_max}");
+                assert!(
+                    delta_max * phi > 0.0 && delta_max.abs() < phi.sin().abs(),
+                    "{model} phi {phi}: peak at {delta_max}"
+                );
             }
         }
     }
@@ -225,31 +253,60 @@ fn curvature_energy_matches_an_independent_quadrature() {
         }
     }
     // A straight object has none.
-    let straight = Beam::new(BeamModel::KohLiu, 1.0, false).unwrap().shape(0.0, 0.0).unwrap();
+    let straight = Beam::new(BeamModel::KohLiu, 1.0, false)
+        .unwrap()
+        .shape(0.0, 0.0)
+        .unwrap();
     assert_eq!(straight.curvature_energy(), 0.0);
     assert_close(straight.span(), 1.0, 1e-15, "straight span");
 }
 
 #[test]
 fn exact_curvature_differs_from_the_small_slope_one_for_large_slopes() {
-    let shape = Beam::new(BeamModel::Cubic, 1.0, false).unwrap().shape(0.5, 1.0).unwrap();
+    let shape = Beam::new(BeamModel::Cubic, 1.0, false)
+        .unwrap()
+        .shape(0.5, 1.0)
+        .unwrap();
     let x = shape.span();
     let [_, d1, d2] = shape.derivatives(x);
-    assert_close(shape.curvature(x), d2 / (1.0 + d1 * d1).powf(1.5), 1e-15, "kappa");
+    assert_close(
+        shape.curvature(x),
+        d2 / (1.0 + d1 * d1).powf(1.5),
+        1e-15,
+        "kappa",
+    );
     assert!((shape.curvature(x) - d2).abs() > 0.1 * d2.abs());
     // Curvature by arc length: at s = 0 the clamped end, at the full length the free end.
-    assert_close(shape.curvature_at_arc_length(0.0), shape.curvature(0.0), 1e-15, "kappa(0)");
-    assert_close(shape.curvature_at_arc_length(1.0), shape.curvature(x), 1e-9, "kappa(l)");
+    assert_close(
+        shape.curvature_at_arc_length(0.0),
+        shape.curvature(0.0),
+        1e-15,
+        "kappa(0)",
+    );
+    assert_close(
+        shape.curvature_at_arc_length(1.0),
+        shape.curvature(x),
+        1e-9,
+        "kappa(l)",
+    );
 }
 
 #[test]
 fn arc_length_spacing_gives_equal_arcs() {
     for model in BeamModel::ALL {
-        let shape = Beam::new(model, 2.0, false).unwrap().shape(1.1, -1.3).unwrap();
+        let shape = Beam::new(model, 2.0, false)
+            .unwrap()
+            .shape(1.1, -1.3)
+            .unwrap();
         let points = shape.points(33, Spacing::UniformArcLength).unwrap();
         assert_eq!(points.len(), 33);
         for w in points.windows(2) {
-            assert_close(shape.arc_length_between(w[0].x, w[1].x), 2.0 / 32.0, 1e-12, "arc");
+            assert_close(
+                shape.arc_length_between(w[0].x, w[1].x),
+                2.0 / 32.0,
+                1e-12,
+                "arc",
+            );
             assert_close(w[1].y, shape.deflection(w[1].x), 1e-15, "on the curve");
         }
         assert_eq!((points[32].x, points[32].y), (shape.span(), 1.1));
@@ -275,7 +332,10 @@ fn sampler_matches_direct_evaluation() {
 
 #[test]
 fn discrete_energy_converges_to_the_curvature_energy() {
-    let shape = Beam::new(BeamModel::KohLiu, 1.0, false).unwrap().shape(0.4, 0.8).unwrap();
+    let shape = Beam::new(BeamModel::KohLiu, 1.0, false)
+        .unwrap()
+        .shape(0.4, 0.8)
+        .unwrap();
     let exact = shape.curvature_energy();
     let error = |n: usize| {
         let points = shape.points(n, Spacing::UniformArcLength).unwrap();
@@ -284,12 +344,25 @@ fn discrete_energy_converges_to_the_curvature_energy() {
     // First order: the two end half-segments carry no vertex.
     let (coarse, fine) = (error(50), error(400));
     assert!(fine < 5e-3, "relative error {fine} at 400 points");
-    assert!(fine < coarse / 6.0, "no first-order convergence: {coarse} -> {fine}");
+    assert!(
+        fine < coarse / 6.0,
+        "no first-order convergence: {coarse} -> {fine}"
+    );
     // A right-angle corner of unit legs: one turn of pi/2 over a mean length 1.
-    let corner = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]].map(|[x, y]| beamplan::beam::Point::new(x, y));
-    assert_close(discrete_curvature_energy(&corner).unwrap(), FRAC_PI_2 * FRAC_PI_2, 1e-15, "corner");
-    let repeated = [[0.0, 0.0], [0.0, 0.0], [1.0, 1.0]].map(|[x, y]| beamplan::beam::Point::new(x, y));
-    assert_eq!(discrete_curvature_energy(&repeated), Err(ShapeError::DegeneratePolyline { index: 0 }));
+    let corner =
+        [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]].map(|[x, y]| beamplan::beam::Point::new(x, y));
+    assert_close(
+        discrete_curvature_energy(&corner).unwrap(),
+        FRAC_PI_2 * FRAC_PI_2,
+        1e-15,
+        "corner",
+    );
+    let repeated =
+        [[0.0, 0.0], [0.0, 0.0], [1.0, 1.0]].map(|[x, y]| beamplan::beam::Point::new(x, y));
+    assert_eq!(
+        discrete_curvature_energy(&repeated),
+        Err(ShapeError::DegeneratePolyline { index: 0 })
+    );
 }
 
 #[test]
@@ -298,20 +371,41 @@ fn infeasible_inputs_return_their_errors() {
     let kl = BeamModel::KohLiu;
     assert_eq!(Beam::new(kl, 0.0, false), Err(NonPositiveLength(0.0)));
     assert_eq!(Beam::new(kl, -1.0, true), Err(NonPositiveLength(-1.0)));
-    assert!(matches!(Beam::new(kl, f64::NAN, false), Err(NonFinite { name: "length", .. })));
-    assert!(matches!(Beam::new(kl, f64::INFINITY, false), Err(NonFinite { name: "length", .. })));
-    assert!(matches!(Beam::new(kl, 1e200, false), Err(OutOfScale { .. })));
+    assert!(matches!(
+        Beam::new(kl, f64::NAN, false),
+        Err(NonFinite { name: "length", .. })
+    ));
+    assert!(matches!(
+        Beam::new(kl, f64::INFINITY, false),
+        Err(NonFinite { name: "length", .. })
+    ));
+    assert!(matches!(
+        Beam::new(kl, 1e200, false),
+        Err(OutOfScale { .. })
+    ));
     for extensible in [false, true] {
         let beam = Beam::new(kl, 1.0, extensible).unwrap();
-        assert_eq!(beam.shape(0.1, FRAC_PI_2), Err(SlopeOutOfRange { phi: FRAC_PI_2 }));
+        assert_eq!(
+            beam.shape(0.1, FRAC_PI_2),
+            Err(SlopeOutOfRange { phi: FRAC_PI_2 })
+        );
         assert_eq!(beam.shape(0.1, -2.0), Err(SlopeOutOfRange { phi: -2.0 }));
-        assert!(matches!(beam.shape(f64::NAN, 0.0), Err(NonFinite { name: "delta", .. })));
-        assert!(matches!(beam.shape(0.0, f64::NEG_INFINITY), Err(NonFinite { name: "phi", .. })));
+        assert!(matches!(
+            beam.shape(f64::NAN, 0.0),
+            Err(NonFinite { name: "delta", .. })
+        ));
+        assert!(matches!(
+            beam.shape(0.0, f64::NEG_INFINITY),
+            Err(NonFinite { name: "phi", .. })
+        ));
         assert!(matches!(beam.shape(1e150, 0.0), Err(OutOfScale { .. })));
     }
     let inextensible = Beam::new(kl, 1.0, false).unwrap();
     for delta in [1.0, -1.0, 1.5] {
-        assert_eq!(inextensible.shape(delta, 0.0), Err(DeflectionUnreachable { delta, length: 1.0 }));
+        assert_eq!(
+            inextensible.shape(delta, 0.0),
+            Err(DeflectionUnreachable { delta, length: 1.0 })
+        );
     }
     // Extensible objects reach any finite delta.
     assert!(Beam::new(kl, 1.0, true).unwrap().shape(3.0, 0.0).is_ok());
@@ -326,7 +420,12 @@ fn nearly_vertical_ends_still_solve_to_the_length() {
         let beam = Beam::new(model, 1.0, false).unwrap();
         // Full accuracy up to |phi| = 1.56 (0.6 degrees from vertical); closer, the finest
         // quadrature rule no longer resolves the kink and accuracy degrades gracefully.
-        for (phi, tol) in [(1.55, 1e-10), (-1.56, 1e-10), (1.565, 1e-8), (-1.5699, 1e-7)] {
+        for (phi, tol) in [
+            (1.55, 1e-10),
+            (-1.56, 1e-10),
+            (1.565, 1e-8),
+            (-1.5699, 1e-7),
+        ] {
             for delta in [-0.9, 0.0, 0.5, 0.95] {
                 let shape = beam.shape(delta, phi).unwrap();
                 let arc = common::reference_arc_length(&shape);

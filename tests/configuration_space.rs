@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 
 use beamplan::beam::BeamModel;
 use beamplan::scene::Config;
-use beamplan::space::{wrap_angle, ConfigSpace};
+use beamplan::space::{ConfigSpace, wrap_angle};
 use common::scenes::shipped;
 use proptest::prelude::*;
 use rand::SeedableRng;
@@ -16,8 +16,20 @@ fn space() -> ConfigSpace {
 }
 
 fn config() -> impl Strategy<Value = Config> {
-    (0.0..4.0f64, 0.0..3.0f64, -10.0..10.0f64, -0.5..0.5f64, -1.0..1.0f64)
-        .prop_map(|(x, y, theta, delta, phi)| Config { x, y, theta, delta, phi })
+    (
+        0.0..4.0f64,
+        0.0..3.0f64,
+        -10.0..10.0f64,
+        -0.5..0.5f64,
+        -1.0..1.0f64,
+    )
+        .prop_map(|(x, y, theta, delta, phi)| Config {
+            x,
+            y,
+            theta,
+            delta,
+            phi,
+        })
 }
 
 proptest! {
@@ -54,10 +66,20 @@ proptest! {
 #[test]
 fn theta_wraps_across_plus_minus_pi() {
     let s = space();
-    let a = Config { x: 1.0, y: 1.0, theta: 3.0, delta: 0.0, phi: 0.0 };
+    let a = Config {
+        x: 1.0,
+        y: 1.0,
+        theta: 3.0,
+        delta: 0.0,
+        phi: 0.0,
+    };
     let b = Config { theta: -3.0, ..a };
     let mid = s.interpolate(&a, &b, 0.5);
-    assert!((mid.theta.abs() - PI).abs() < 1e-12, "went the long way: {}", mid.theta);
+    assert!(
+        (mid.theta.abs() - PI).abs() < 1e-12,
+        "went the long way: {}",
+        mid.theta
+    );
     let quarter = s.interpolate(&a, &b, 0.25);
     assert!((quarter.theta - (3.0 + 0.25 * (2.0 * PI - 6.0))).abs() < 1e-12);
     // Near-opposite ends are far apart by the chord, not by 6 radians.
@@ -98,7 +120,13 @@ fn slope_basis_bounds_hold() {
         }
         let (f2_bound, variation_bound) = model.slope_basis_bounds();
         assert!(f1_max <= 1.0 + 1e-15);
-        assert!(f2_max <= f2_bound && f2_bound < f2_max * 1.01, "{model}: {f2_max} vs {f2_bound}");
-        assert!(variation <= variation_bound && variation_bound < variation * 1.01, "{model}: {variation}");
+        assert!(
+            f2_max <= f2_bound && f2_bound < f2_max * 1.01,
+            "{model}: {f2_max} vs {f2_bound}"
+        );
+        assert!(
+            variation <= variation_bound && variation_bound < variation * 1.01,
+            "{model}: {variation}"
+        );
     }
 }

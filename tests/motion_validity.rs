@@ -2,7 +2,7 @@
 
 mod common;
 
-use beamplan::beam::{ShapeSampler, Point};
+use beamplan::beam::{Point, ShapeSampler};
 use beamplan::scene::{Config, Scene};
 use beamplan::space::ConfigSpace;
 use beamplan::validity::{MotionCheck, ValidityChecker};
@@ -11,7 +11,11 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 /// A random motion of moderate length from a valid state.
-fn random_motion(scene: &Scene, checker: &mut ValidityChecker, rng: &mut ChaCha8Rng) -> (Config, Config) {
+fn random_motion(
+    scene: &Scene,
+    checker: &mut ValidityChecker,
+    rng: &mut ChaCha8Rng,
+) -> (Config, Config) {
     let space = ConfigSpace::new(scene);
     loop {
         let a = space.sample(rng);
@@ -50,10 +54,22 @@ fn displacement_bound_holds_along_random_motions() {
             let (mut previous, mut current) = (Vec::new(), Vec::new());
             curve(&scene, &a, &mut previous);
             for k in 1..=steps {
-                curve(&scene, &space.interpolate(&a, &b, k as f64 / steps as f64), &mut current);
-                let moved = previous.iter().zip(&current).map(|(p, q)| (p - q).norm()).fold(0.0, f64::max);
+                curve(
+                    &scene,
+                    &space.interpolate(&a, &b, k as f64 / steps as f64),
+                    &mut current,
+                );
+                let moved = previous
+                    .iter()
+                    .zip(&current)
+                    .map(|(p, q)| (p - q).norm())
+                    .fold(0.0, f64::max);
                 let allowed = bound / steps as f64;
-                assert!(moved <= allowed * (1.0 + 1e-9), "{}: moved {moved} > {allowed}", scene.name);
+                assert!(
+                    moved <= allowed * (1.0 + 1e-9),
+                    "{}: moved {moved} > {allowed}",
+                    scene.name
+                );
                 worst = worst.max(moved / allowed);
                 std::mem::swap(&mut previous, &mut current);
             }
@@ -64,9 +80,21 @@ fn displacement_bound_holds_along_random_motions() {
 }
 
 /// What a brute-force check at resolution / 20 says of the motion.
-fn brute_force_valid(checker: &mut ValidityChecker, space: &ConfigSpace, a: &Config, b: &Config, resolution: f64) -> bool {
-    let n = (checker.displacement_bound(a, b) / (resolution / 20.0)).ceil().max(1.0) as usize;
-    (0..=n).all(|i| checker.check_state(&space.interpolate(a, b, i as f64 / n as f64)).is_ok())
+fn brute_force_valid(
+    checker: &mut ValidityChecker,
+    space: &ConfigSpace,
+    a: &Config,
+    b: &Config,
+    resolution: f64,
+) -> bool {
+    let n = (checker.displacement_bound(a, b) / (resolution / 20.0))
+        .ceil()
+        .max(1.0) as usize;
+    (0..=n).all(|i| {
+        checker
+            .check_state(&space.interpolate(a, b, i as f64 / n as f64))
+            .is_ok()
+    })
 }
 
 #[test]
@@ -77,7 +105,9 @@ fn certified_motions_are_never_found_in_collision_by_brute_force() {
         let resolution = scene.planner.resolution;
         let space = ConfigSpace::new(&scene);
         let mut certified = ValidityChecker::new(&scene).unwrap();
-        let mut discrete = ValidityChecker::new(&scene).unwrap().with_mode(MotionCheck::Discrete);
+        let mut discrete = ValidityChecker::new(&scene)
+            .unwrap()
+            .with_mode(MotionCheck::Discrete);
         let mut brute = ValidityChecker::new(&scene).unwrap();
         for _ in 0..60 {
             let (a, b) = random_motion(&scene, &mut brute, &mut rng);
@@ -85,22 +115,38 @@ fn certified_motions_are_never_found_in_collision_by_brute_force() {
             let truth = brute_force_valid(&mut brute, &space, &a, &b, resolution);
             if outcome.valid {
                 passed += 1;
-                assert!(truth, "{}: certified a motion brute force rejects: {a:?} -> {b:?}", scene.name);
+                assert!(
+                    truth,
+                    "{}: certified a motion brute force rejects: {a:?} -> {b:?}",
+                    scene.name
+                );
                 assert_eq!(outcome.last_valid, 1.0);
             } else {
                 rejected += 1;
                 let last = space.interpolate(&a, &b, outcome.last_valid);
-                assert!(brute.check_state(&last).is_ok(), "last valid state is invalid");
+                assert!(
+                    brute.check_state(&last).is_ok(),
+                    "last valid state is invalid"
+                );
             }
             let d = discrete.check_motion(&a, &b);
             if d.valid && !truth {
                 discrete_misses += 1;
             }
             if !d.valid {
-                assert!(brute.check_state(&space.interpolate(&a, &b, d.last_valid)).is_ok());
+                assert!(
+                    brute
+                        .check_state(&space.interpolate(&a, &b, d.last_valid))
+                        .is_ok()
+                );
             }
         }
     }
-    assert!(passed > 50 && rejected > 50, "passed {passed}, rejected {rejected}");
-    println!("certified: {passed} passed, {rejected} rejected; discrete mode passed {discrete_misses} that brute force rejects");
+    assert!(
+        passed > 50 && rejected > 50,
+        "passed {passed}, rejected {rejected}"
+    );
+    println!(
+        "certified: {passed} passed, {rejected} rejected; discrete mode passed {discrete_misses} that brute force rejects"
+    );
 }

@@ -36,11 +36,17 @@ fn assert_invalid<'a>(error: &'a SceneError, key: &str, line: usize) -> &'a Prob
     let message = error.to_string();
     match error {
         SceneError::Invalid {
-            key: k, line: l, problem, ..
+            key: k,
+            line: l,
+            problem,
+            ..
         } => {
             assert_eq!(k, key, "{message}");
             assert_eq!(*l, line, "{message}");
-            assert!(message.starts_with(&format!("bad.toml:{line}:")), "{message}");
+            assert!(
+                message.starts_with(&format!("bad.toml:{line}:")),
+                "{message}"
+            );
             problem
         }
         other => panic!("expected an invalid value, got {other}"),
@@ -54,10 +60,16 @@ fn every_shipped_scene_loads_with_a_valid_start_and_goal() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "toml") {
             let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
-            assert!(scene.description.is_some(), "{} has no description", path.display());
+            assert!(
+                scene.description.is_some(),
+                "{} has no description",
+                path.display()
+            );
             let mut checker = ValidityChecker::new(&scene).unwrap();
             for q in [scene.start, scene.goal] {
-                checker.check_state(&q).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                checker
+                    .check_state(&q)
+                    .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
             }
             count += 1;
         }
@@ -82,7 +94,11 @@ fn syntax_missing_keys_unknown_keys_and_wrong_types_name_the_line() {
         ("length = 1.0", "length = \"long\"", "length"),
         ("radius = 0.01", "radius = 0.01\ncolour = 3", "colour"),
         ("[query]", "[quary]", "quary"),
-        ("bounds = [[0.0, 0.0], [4.0, 3.0]]", "bounds = [[0.0, 0.0], [4.0, 3.0]", "line"),
+        (
+            "bounds = [[0.0, 0.0], [4.0, 3.0]]",
+            "bounds = [[0.0, 0.0], [4.0, 3.0]",
+            "line",
+        ),
     ] {
         let e = error_with(from, to);
         let message = e.to_string();
@@ -96,33 +112,87 @@ fn syntax_missing_keys_unknown_keys_and_wrong_types_name_the_line() {
 #[test]
 fn bad_values_are_typed_errors_at_their_line() {
     let e = error_with("radius = 0.3", "radius = -0.3");
-    assert_eq!(assert_invalid(&e, "obstacles[0].circle.radius", 11), &Problem::NotPositive(-0.3));
+    assert_eq!(
+        assert_invalid(&e, "obstacles[0].circle.radius", 11),
+        &Problem::NotPositive(-0.3)
+    );
     let e = error_with("radius = 0.01", "radius = -0.01");
-    assert_eq!(assert_invalid(&e, "object.radius", 7), &Problem::Negative(-0.01));
+    assert_eq!(
+        assert_invalid(&e, "object.radius", 7),
+        &Problem::Negative(-0.01)
+    );
     let e = error_with("length = 1.0", "length = 0.0");
-    assert_eq!(assert_invalid(&e, "object.length", 6), &Problem::NotPositive(0.0));
+    assert_eq!(
+        assert_invalid(&e, "object.length", 6),
+        &Problem::NotPositive(0.0)
+    );
     let e = error_with("delta = [-0.5, 0.5]", "delta = [0.5, -0.5]");
-    assert_eq!(assert_invalid(&e, "object.delta", 8), &Problem::InvertedRange(0.5, -0.5));
+    assert_eq!(
+        assert_invalid(&e, "object.delta", 8),
+        &Problem::InvertedRange(0.5, -0.5)
+    );
     let e = error_with("[4.0, 3.0]]", "[0.0, 3.0]]");
-    assert!(matches!(assert_invalid(&e, "workspace.bounds", 4), Problem::EmptyBounds(..)));
+    assert!(matches!(
+        assert_invalid(&e, "workspace.bounds", 4),
+        Problem::EmptyBounds(..)
+    ));
     let e = error_with("length = 1.0", "length = nan");
     assert!(matches!(assert_invalid(&e, "object.length", 6), Problem::NonFinite(v) if v.is_nan()));
     let e = error_with("[0.3, 1.5, 0.0, 0.0, 0.0]", "[0.3, inf, 0.0, 0.0, 0.0]");
-    assert!(matches!(assert_invalid(&e, "query.start", 13), Problem::NonFinite(_)));
+    assert!(matches!(
+        assert_invalid(&e, "query.start", 13),
+        Problem::NonFinite(_)
+    ));
     let e = error_with("[3.2, 2.5, 0.0, 0.2, 0.5]", "[3.2, 2.5, 0.0, 0.7, 0.5]");
-    assert!(matches!(assert_invalid(&e, "query.goal", 14), Problem::OutsideRange { range: "object.delta", .. }));
+    assert!(matches!(
+        assert_invalid(&e, "query.goal", 14),
+        Problem::OutsideRange {
+            range: "object.delta",
+            ..
+        }
+    ));
     let e = error_with("[3.2, 2.5, 0.0, 0.2, 0.5]", "[3.2, 2.5, 0.0, 0.2, 1.5]");
-    assert!(matches!(assert_invalid(&e, "query.goal", 14), Problem::OutsideRange { range: "object.phi", .. }));
+    assert!(matches!(
+        assert_invalid(&e, "query.goal", 14),
+        Problem::OutsideRange {
+            range: "object.phi",
+            ..
+        }
+    ));
     let e = error_with("phi = [-1.0, 1.0]", "phi = [-1.0, 1.0]\nsamples = 1");
-    assert!(matches!(assert_invalid(&e, "object.samples", 10), Problem::TooSmall { .. }));
-    let e = error_with("phi = [-1.0, 1.0]", "phi = [-1.0, 1.0]\nmodel = \"elastica\"");
-    assert_eq!(assert_invalid(&e, "object.model", 10), &Problem::ElasticaUnavailable);
+    assert!(matches!(
+        assert_invalid(&e, "object.samples", 10),
+        Problem::TooSmall { .. }
+    ));
+    let e = error_with(
+        "phi = [-1.0, 1.0]",
+        "phi = [-1.0, 1.0]\nmodel = \"elastica\"",
+    );
+    assert_eq!(
+        assert_invalid(&e, "object.model", 10),
+        &Problem::ElasticaUnavailable
+    );
     let e = error_with("phi = [-1.0, 1.0]", "phi = [-1.0, 1.0]\nmodel = \"spline\"");
-    assert!(matches!(assert_invalid(&e, "object.model", 10), Problem::UnknownModel(_)));
-    let e = error_with("goal = [3.2, 2.5, 0.0, 0.2, 0.5]", "goal = [3.2, 2.5, 0.0, 0.2, 0.5]\n[planner]\nalgorithm = \"a-star\"");
-    assert!(matches!(assert_invalid(&e, "planner.algorithm", 16), Problem::UnknownPlanner(_)));
-    let e = error_with("goal = [3.2, 2.5, 0.0, 0.2, 0.5]", "goal = [3.2, 2.5, 0.0, 0.2, 0.5]\n[planner]\ntime_limit = -1.0");
-    assert!(matches!(assert_invalid(&e, "planner.time_limit", 16), Problem::NotPositive(_)));
+    assert!(matches!(
+        assert_invalid(&e, "object.model", 10),
+        Problem::UnknownModel(_)
+    ));
+    let e = error_with(
+        "goal = [3.2, 2.5, 0.0, 0.2, 0.5]",
+        "goal = [3.2, 2.5, 0.0, 0.2, 0.5]\n[planner]\nalgorithm = \"a-star\"",
+    );
+    assert!(matches!(
+        assert_invalid(&e, "planner.algorithm", 16),
+        Problem::UnknownPlanner(_)
+    ));
+    let e = error_with(
+        "goal = [3.2, 2.5, 0.0, 0.2, 0.5]",
+        "goal = [3.2, 2.5, 0.0, 0.2, 0.5]\n[planner]\ntime_limit = -1.0",
+    );
+    assert!(matches!(
+        assert_invalid(&e, "planner.time_limit", 16),
+        Problem::NotPositive(_)
+    ));
 }
 
 #[test]
@@ -130,17 +200,37 @@ fn bad_obstacles_are_typed_errors() {
     let obstacle = "circle = { center = [2.0, 1.5], radius = 0.3 }";
     let with = |to: &str| error_with(obstacle, to);
     let e = with("polygon = [[0.0, 0.0], [1.0, 0.0]]");
-    assert_eq!(assert_invalid(&e, "obstacles[0].polygon", 11), &Problem::TooFewVertices(2));
+    assert_eq!(
+        assert_invalid(&e, "obstacles[0].polygon", 11),
+        &Problem::TooFewVertices(2)
+    );
     let e = with("polygon = [[0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 1.0]]");
-    assert!(matches!(assert_invalid(&e, "obstacles[0].polygon", 11), Problem::SelfIntersecting(0, 2)));
+    assert!(matches!(
+        assert_invalid(&e, "obstacles[0].polygon", 11),
+        Problem::SelfIntersecting(0, 2)
+    ));
     let e = with("polygon = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]");
-    assert_eq!(assert_invalid(&e, "obstacles[0].polygon", 11), &Problem::Degenerate);
+    assert_eq!(
+        assert_invalid(&e, "obstacles[0].polygon", 11),
+        &Problem::Degenerate
+    );
     let e = with("rectangle = { center = [1.0, 1.0], half_extents = [0.0, 0.2] }");
-    assert_eq!(assert_invalid(&e, "obstacles[0].rectangle.half_extents", 11), &Problem::NotPositive(0.0));
-    let e = with("circle = { center = [2.0, 1.5], radius = 0.3 }\npolygon = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]");
-    assert_eq!(assert_invalid(&e, "obstacles[0]", 10), &Problem::ShapeCount(2));
+    assert_eq!(
+        assert_invalid(&e, "obstacles[0].rectangle.half_extents", 11),
+        &Problem::NotPositive(0.0)
+    );
+    let e = with(
+        "circle = { center = [2.0, 1.5], radius = 0.3 }\npolygon = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]",
+    );
+    assert_eq!(
+        assert_invalid(&e, "obstacles[0]", 10),
+        &Problem::ShapeCount(2)
+    );
     let e = with("");
-    assert_eq!(assert_invalid(&e, "obstacles[0]", 10), &Problem::ShapeCount(0));
+    assert_eq!(
+        assert_invalid(&e, "obstacles[0]", 10),
+        &Problem::ShapeCount(0)
+    );
     let e = with("circle = { center = [2.0, 1.5], radius = 0.3, colour = 1 }");
     assert!(matches!(e, SceneError::Syntax { .. }), "{e}");
 }

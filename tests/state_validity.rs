@@ -25,7 +25,11 @@ fn check(object: &str, obstacles: &str, q: Config) -> Result<(), Invalidity> {
 
 fn collision_clearance(result: Result<(), Invalidity>) -> f64 {
     match result {
-        Err(Invalidity::Collision { obstacle: 0, clearance, .. }) => clearance,
+        Err(Invalidity::Collision {
+            obstacle: 0,
+            clearance,
+            ..
+        }) => clearance,
         other => panic!("expected a collision with obstacle 0, got {other:?}"),
     }
 }
@@ -33,7 +37,8 @@ fn collision_clearance(result: Result<(), Invalidity>) -> f64 {
 #[test]
 fn circle_clearance_against_the_radius() {
     // Centre 0.3 above the line: clearance 0.3 - r.
-    let circle = |r: f64| format!("[[obstacles]]\ncircle = {{ center = [1.0, 1.8], radius = {r} }}");
+    let circle =
+        |r: f64| format!("[[obstacles]]\ncircle = {{ center = [1.0, 1.8], radius = {r} }}");
     assert_eq!(check("radius = 0.01", &circle(0.25), STRAIGHT), Ok(()));
     let clearance = collision_clearance(check("radius = 0.01", &circle(0.295), STRAIGHT));
     assert!((clearance - 0.005).abs() < 1e-12, "{clearance}");
@@ -50,12 +55,17 @@ fn rotated_rectangles() {
     // above; turned by 45 degrees its lowest corner is 0.25 - (0.3 + 0.05) / sqrt(2)
     // = 0.00251 above.
     let rect = |angle: f64| {
-        format!("[[obstacles]]\nrectangle = {{ center = [1.0, 1.75], half_extents = [0.3, 0.05], angle = {angle} }}")
+        format!(
+            "[[obstacles]]\nrectangle = {{ center = [1.0, 1.75], half_extents = [0.3, 0.05], angle = {angle} }}"
+        )
     };
     assert_eq!(check("radius = 0.01", &rect(0.0), STRAIGHT), Ok(()));
     let clearance = collision_clearance(check("radius = 0.01", &rect(FRAC_PI_4), STRAIGHT));
     let expected = 0.25 - 0.35 / 2f64.sqrt();
-    assert!((clearance - expected).abs() < 1e-12, "{clearance} vs {expected}");
+    assert!(
+        (clearance - expected).abs() < 1e-12,
+        "{clearance} vs {expected}"
+    );
     assert_eq!(check("radius = 0.002", &rect(FRAC_PI_4), STRAIGHT), Ok(()));
 }
 
@@ -65,11 +75,31 @@ fn non_convex_polygons_block_curves_inside_and_across_but_not_in_a_notch() {
     let u = "[[obstacles]]\npolygon = [[0.2, 1.0], [1.8, 1.0], [1.8, 2.5], [1.6, 2.5], [1.6, 1.3], [0.4, 1.3], [0.4, 2.5], [0.2, 2.5]]";
     assert_eq!(check("radius = 0.01", u, STRAIGHT), Ok(()), "in the notch");
     // Lowered into the U's base: wholly inside the polygon, no boundary crossed.
-    assert_eq!(collision_clearance(check("", u, Config { x: 0.45, y: 1.15, ..STRAIGHT })), 0.0);
+    assert_eq!(
+        collision_clearance(check(
+            "",
+            u,
+            Config {
+                x: 0.45,
+                y: 1.15,
+                ..STRAIGHT
+            }
+        )),
+        0.0
+    );
     // Through the U's arm: crosses the boundary.
-    assert_eq!(collision_clearance(check("", u, Config { x: 1.2, ..STRAIGHT })), 0.0);
+    assert_eq!(
+        collision_clearance(check("", u, Config { x: 1.2, ..STRAIGHT })),
+        0.0
+    );
     // Bent up out of the notch's top without touching the arms: valid.
-    let bent = Config { x: 0.6, y: 1.4, theta: 0.0, delta: 0.3, phi: 0.6 };
+    let bent = Config {
+        x: 0.6,
+        y: 1.4,
+        theta: 0.0,
+        delta: 0.3,
+        phi: 0.6,
+    };
     assert_eq!(check("radius = 0.01", u, bent), Ok(()));
 }
 
@@ -78,19 +108,38 @@ fn workspace_bounds_with_the_radius() {
     let at = |x: f64, y: f64| Config { x, y, ..STRAIGHT };
     assert_eq!(check("radius = 0.01", "", at(0.02, 1.5)), Ok(()));
     match check("radius = 0.01", "", at(0.005, 1.5)) {
-        Err(Invalidity::OutOfBounds { side: "left", clearance, .. }) => assert!((clearance - 0.005).abs() < 1e-12),
+        Err(Invalidity::OutOfBounds {
+            side: "left",
+            clearance,
+            ..
+        }) => assert!((clearance - 0.005).abs() < 1e-12),
         other => panic!("{other:?}"),
     }
     // Straight along x ending at x = 3.995: 0.005 from the right bound.
-    assert!(matches!(check("radius = 0.01", "", at(2.995, 1.5)), Err(Invalidity::OutOfBounds { side: "right", .. })));
+    assert!(matches!(
+        check("radius = 0.01", "", at(2.995, 1.5)),
+        Err(Invalidity::OutOfBounds { side: "right", .. })
+    ));
     // Pointing up from near the top.
-    let up = Config { x: 2.0, y: 2.5, theta: std::f64::consts::FRAC_PI_2, delta: 0.0, phi: 0.0 };
-    assert!(matches!(check("", "", up), Err(Invalidity::OutOfBounds { side: "top", .. })));
+    let up = Config {
+        x: 2.0,
+        y: 2.5,
+        theta: std::f64::consts::FRAC_PI_2,
+        delta: 0.0,
+        phi: 0.0,
+    };
+    assert!(matches!(
+        check("", "", up),
+        Err(Invalidity::OutOfBounds { side: "top", .. })
+    ));
 }
 
 #[test]
 fn shape_errors_make_states_invalid() {
-    let q = Config { delta: 1.0, ..STRAIGHT };
+    let q = Config {
+        delta: 1.0,
+        ..STRAIGHT
+    };
     assert!(matches!(check("", "", q), Err(Invalidity::Shape(_))));
 }
 
@@ -99,7 +148,10 @@ fn a_thin_wall_between_two_samples_is_found() {
     // 2 samples: the polyline is one segment from x = 0.5 to 1.5; the wall at x = 1.0 is
     // 0.002 thick and lies between them.
     let wall = "[[obstacles]]\nrectangle = { center = [1.0, 1.5], half_extents = [0.001, 0.2] }";
-    assert_eq!(collision_clearance(check("samples = 2", wall, STRAIGHT)), 0.0);
+    assert_eq!(
+        collision_clearance(check("samples = 2", wall, STRAIGHT)),
+        0.0
+    );
 }
 
 /// A valid state's continuous curve keeps its clearance: whatever the samples, a state
@@ -119,15 +171,21 @@ fn coarse_samples_never_pass_a_curve_the_fine_check_rejects() {
             let q = Config {
                 x: rng.random_range(0.5..2.5),
                 y: rng.random_range(0.5..2.5),
-                theta: rng.random_range(-3.14..3.14),
+                theta: rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
                 delta: rng.random_range(-0.8..0.8),
                 phi: rng.random_range(-1.2..1.2),
             };
             if fine.check_state(&q).is_err() {
                 rejected += 1;
-                assert!(coarse.check_state(&q).is_err(), "{samples} samples pass {q:?}");
+                assert!(
+                    coarse.check_state(&q).is_err(),
+                    "{samples} samples pass {q:?}"
+                );
             }
         }
     }
-    assert!(rejected > 1000, "too few rejections to mean anything: {rejected}");
+    assert!(
+        rejected > 1000,
+        "too few rejections to mean anything: {rejected}"
+    );
 }

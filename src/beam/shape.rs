@@ -82,7 +82,10 @@ impl Beam {
         }
         let (span, level) = if self.extensible {
             let span = self.length;
-            (span, quadrature::arc_length_level(slope_rate(self.model, delta, slope, span)))
+            (
+                span,
+                quadrature::arc_length_level(slope_rate(self.model, delta, slope, span)),
+            )
         } else {
             if delta.abs() >= self.length {
                 return Err(ShapeError::DeflectionUnreachable {
@@ -198,7 +201,8 @@ fn solve_span(
             if final_stage {
                 level = quadrature::arc_length_level(slope_rate(model, delta, slope, span));
             }
-            let (arc, rate) = arc_length_and_rate(quadrature::rule(model, level), delta, slope, span);
+            let (arc, rate) =
+                arc_length_and_rate(quadrature::rule(model, level), delta, slope, span);
             residual = arc - length;
             if residual == 0.0 {
                 break;
@@ -296,13 +300,20 @@ impl Shape {
 
     /// Arc length `integral_0^L sqrt(1 + v'^2) dx` (Eq. 19).
     pub fn arc_length(&self) -> f64 {
-        arc_length(quadrature::rule(self.model, self.level), self.delta, self.slope, self.span)
+        arc_length(
+            quadrature::rule(self.model, self.level),
+            self.delta,
+            self.slope,
+            self.span,
+        )
     }
 
     /// Arc length from `x = a` to `x = b`, with panels as fine as the whole-curve rule.
     pub fn arc_length_between(&self, a: f64, b: f64) -> f64 {
         let (xi, w) = quadrature::panel_rule();
-        let panels = (((b - a).abs() / self.span) * (1u64 << self.level) as f64).ceil().max(1.0);
+        let panels = (((b - a).abs() / self.span) * (1u64 << self.level) as f64)
+            .ceil()
+            .max(1.0);
         let h = (b - a) / panels;
         let mut total = 0.0;
         for p in 0..panels as usize {

@@ -47,11 +47,18 @@ fn describe(scene: &Scene) {
         println!("  {d}");
     }
     let w = &scene.workspace;
-    println!("workspace [{}, {}] x [{}, {}]", w.min.x, w.max.x, w.min.y, w.max.y);
+    println!(
+        "workspace [{}, {}] x [{}, {}]",
+        w.min.x, w.max.x, w.min.y, w.max.y
+    );
     let o = &scene.object;
     println!(
         "object: {} {}, length {}, radius {}, {} samples, delta in [{}, {}], phi in [{}, {}]",
-        if o.extensible { "extensible" } else { "inextensible" },
+        if o.extensible {
+            "extensible"
+        } else {
+            "inextensible"
+        },
         o.model,
         o.length,
         o.radius,
@@ -64,7 +71,9 @@ fn describe(scene: &Scene) {
     println!("obstacles: {}", scene.obstacles.len());
     for obstacle in &scene.obstacles {
         let what = match &obstacle.kind {
-            ObstacleKind::Circle { center, radius } => format!("circle at ({}, {}), radius {radius}", center.x, center.y),
+            ObstacleKind::Circle { center, radius } => {
+                format!("circle at ({}, {}), radius {radius}", center.x, center.y)
+            }
             ObstacleKind::Rectangle {
                 center,
                 half_extents,

@@ -81,21 +81,25 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_report(
-    out: &mut impl Write,
-    r: &ShapeReport,
-    spacing: Spacing,
-) -> std::io::Result<()> {
+fn print_report(out: &mut impl Write, r: &ShapeReport, spacing: Spacing) -> std::io::Result<()> {
     let kind = if r.extensible {
         "extensible (length is the span)"
     } else {
         "inextensible (length is the arc length)"
     };
     writeln!(out, "{} beam, {kind}, length {}", r.model, r.length)?;
-    writeln!(out, "  free end     delta = {}, phi = {} rad", r.delta, r.phi)?;
+    writeln!(
+        out,
+        "  free end     delta = {}, phi = {} rad",
+        r.delta, r.phi
+    )?;
     writeln!(out, "  span L       {:.15}", r.span)?;
     writeln!(out, "  arc length   {:.15}", r.arc_length)?;
-    writeln!(out, "  energy CE    {:.15}  (strain energy = EI/2 * CE)", r.energy)?;
+    writeln!(
+        out,
+        "  energy CE    {:.15}  (strain energy = EI/2 * CE)",
+        r.energy
+    )?;
     let spacing = match spacing {
         Spacing::UniformX => "uniform in x",
         Spacing::UniformArcLength => "uniform in arc length",

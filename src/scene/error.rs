@@ -15,11 +15,15 @@ pub enum Problem {
     TooSmall { value: f64, min: f64 },
     #[error("a range [min, max] needs min <= max, not [{0}, {1}]")]
     InvertedRange(f64, f64),
-    #[error("the bounds [[{0}, {1}], [{2}, {3}]] enclose no area: the max corner must exceed the min corner in x and y")]
+    #[error(
+        "the bounds [[{0}, {1}], [{2}, {3}]] enclose no area: the max corner must exceed the min corner in x and y"
+    )]
     EmptyBounds(f64, f64, f64, f64),
     #[error("a polygon needs at least 3 vertices, not {0}")]
     TooFewVertices(usize),
-    #[error("the polygon intersects itself: edge {0} (from vertex {0}) meets edge {1}; give the vertices in order around a simple polygon")]
+    #[error(
+        "the polygon intersects itself: edge {0} (from vertex {0}) meets edge {1}; give the vertices in order around a simple polygon"
+    )]
     SelfIntersecting(usize, usize),
     #[error("the polygon has no area (its vertices are collinear or repeated)")]
     Degenerate,
@@ -34,7 +38,9 @@ pub enum Problem {
     },
     #[error("{0}")]
     Shape(#[from] crate::beam::ShapeError),
-    #[error("the model \"elastica\" (exact large deflection) is not available yet; use \"koh-liu\" or \"cubic\"")]
+    #[error(
+        "the model \"elastica\" (exact large deflection) is not available yet; use \"koh-liu\" or \"cubic\""
+    )]
     ElasticaUnavailable,
     #[error("unknown model \"{0}\": use \"koh-liu\" or \"cubic\"")]
     UnknownModel(String),

@@ -10,7 +10,7 @@ use toml::Spanned;
 
 use super::error::{Problem, SceneError};
 use super::obstacle::{Obstacle, ObstacleKind};
-use super::{Config, Interval, ObjectSpec, PlannerSettings, Scene, Workspace, PLANNERS};
+use super::{Config, Interval, ObjectSpec, PLANNERS, PlannerSettings, Scene, Workspace};
 use crate::beam::{Beam, BeamModel, Point};
 
 #[derive(Deserialize)]
@@ -147,7 +147,11 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
     let bounds_span = file.workspace.bounds.span();
     src.finite(&bounds_span, "workspace.bounds", &[x0, y0, x1, y1])?;
     if x1 <= x0 || y1 <= y0 {
-        return Err(src.error(bounds_span, "workspace.bounds", Problem::EmptyBounds(x0, y0, x1, y1)));
+        return Err(src.error(
+            bounds_span,
+            "workspace.bounds",
+            Problem::EmptyBounds(x0, y0, x1, y1),
+        ));
     }
     let workspace = Workspace {
         min: Point::new(x0, y0),
@@ -197,23 +201,30 @@ fn object(src: &Source, o: &ObjectFile) -> Result<ObjectSpec, SceneError> {
     let model = match &o.model {
         None => BeamModel::default(),
         Some(m) => match m.get_ref().as_str() {
-            "elastica" => return Err(src.error(m.span(), "object.model", Problem::ElasticaUnavailable)),
-            name => name
-                .parse()
-                .map_err(|_| src.error(m.span(), "object.model", Problem::UnknownModel(name.into())))?,
+            "elastica" => {
+                return Err(src.error(m.span(), "object.model", Problem::ElasticaUnavailable));
+            }
+            name => name.parse().map_err(|_| {
+                src.error(m.span(), "object.model", Problem::UnknownModel(name.into()))
+            })?,
         },
     };
     let samples = match &o.samples {
         None => ObjectSpec::DEFAULT_SAMPLES,
         Some(s) if *s.get_ref() < 2 => {
             let value = *s.get_ref() as f64;
-            return Err(src.error(s.span(), "object.samples", Problem::TooSmall { value, min: 2.0 }));
+            return Err(src.error(
+                s.span(),
+                "object.samples",
+                Problem::TooSmall { value, min: 2.0 },
+            ));
         }
         Some(s) => *s.get_ref() as usize,
     };
     let delta = src.interval(&o.delta, "object.delta")?;
     let phi = src.interval(&o.phi, "object.phi")?;
-    Beam::new(model, length, o.extensible).map_err(|e| src.error(o.length.span(), "object.length", e.into()))?;
+    Beam::new(model, length, o.extensible)
+        .map_err(|e| src.error(o.length.span(), "object.length", e.into()))?;
     Ok(ObjectSpec {
         length,
         radius,
@@ -228,12 +239,20 @@ fn object(src: &Source, o: &ObjectFile) -> Result<ObjectSpec, SceneError> {
 fn obstacle(src: &Source, index: usize, o: &Spanned<ObstacleFile>) -> Result<Obstacle, SceneError> {
     let key = |k: &str| format!("obstacles[{index}].{k}");
     let f = o.get_ref();
-    let count = [f.circle.is_some(), f.rectangle.is_some(), f.polygon.is_some()]
-        .iter()
-        .filter(|&&b| b)
-        .count();
+    let count = [
+        f.circle.is_some(),
+        f.rectangle.is_some(),
+        f.polygon.is_some(),
+    ]
+    .iter()
+    .filter(|&&b| b)
+    .count();
     if count != 1 {
-        return Err(src.error(o.span(), format!("obstacles[{index}]"), Problem::ShapeCount(count)));
+        return Err(src.error(
+            o.span(),
+            format!("obstacles[{index}]"),
+            Problem::ShapeCount(count),
+        ));
     }
     let kind = if let Some(c) = &f.circle {
         ObstacleKind::Circle {
@@ -264,17 +283,26 @@ fn obstacle(src: &Source, index: usize, o: &Spanned<ObstacleFile>) -> Result<Obs
         let vertices: Vec<[f64; 2]> = p.get_ref().clone();
         src.finite(&p.span(), &key("polygon"), &vertices.concat())?;
         let vertices: Vec<Point> = vertices.iter().map(|&[x, y]| Point::new(x, y)).collect();
-        super::obstacle::check_simple_polygon(&vertices).map_err(|problem| src.error(p.span(), key("polygon"), problem))?;
+        super::obstacle::check_simple_polygon(&vertices)
+            .map_err(|problem| src.error(p.span(), key("polygon"), problem))?;
         ObstacleKind::Polygon { vertices }
     };
     Ok(Obstacle::new(index, kind))
 }
 
-fn config(src: &Source, value: &Spanned<[f64; 5]>, key: &str, object: &ObjectSpec) -> Result<Config, SceneError> {
+fn config(
+    src: &Source,
+    value: &Spanned<[f64; 5]>,
+    key: &str,
+    object: &ObjectSpec,
+) -> Result<Config, SceneError> {
     let a = *value.get_ref();
     src.finite(&value.span(), key, &a)?;
     let q = Config::from_array(a);
-    for (v, range, interval) in [(q.delta, "object.delta", object.delta), (q.phi, "object.phi", object.phi)] {
+    for (v, range, interval) in [
+        (q.delta, "object.delta", object.delta),
+        (q.phi, "object.phi", object.phi),
+    ] {
         if !interval.contains(v) {
             return Err(src.error(
                 value.span(),
@@ -291,13 +319,21 @@ fn config(src: &Source, value: &Spanned<[f64; 5]>, key: &str, object: &ObjectSpe
     Ok(q)
 }
 
-fn planner(src: &Source, p: Option<&PlannerFile>, object: &ObjectSpec) -> Result<PlannerSettings, SceneError> {
+fn planner(
+    src: &Source,
+    p: Option<&PlannerFile>,
+    object: &ObjectSpec,
+) -> Result<PlannerSettings, SceneError> {
     let mut settings = PlannerSettings::defaults_for(object);
     let Some(p) = p else { return Ok(settings) };
     if let Some(a) = &p.algorithm {
         let name = a.get_ref();
         if !PLANNERS.contains(&name.as_str()) {
-            return Err(src.error(a.span(), "planner.algorithm", Problem::UnknownPlanner(name.clone())));
+            return Err(src.error(
+                a.span(),
+                "planner.algorithm",
+                Problem::UnknownPlanner(name.clone()),
+            ));
         }
         settings.algorithm = name.clone();
     }

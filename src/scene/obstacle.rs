@@ -23,13 +23,18 @@ pub enum ObstacleKind {
         angle: f64,
     },
     /// A simple polygon, convex or not, in either orientation.
-    Polygon { vertices: Vec<Point> },
+    Polygon {
+        vertices: Vec<Point>,
+    },
 }
 
 /// How the narrow phase sees an obstacle.
 #[derive(Debug, Clone)]
 enum Region {
-    Circle { center: Point, radius: f64 },
+    Circle {
+        center: Point,
+        radius: f64,
+    },
     /// Counter-clockwise vertices of a convex polygon (rectangles too).
     Convex(Vec<Point>),
     /// Vertices of a simple, non-convex polygon.
@@ -125,7 +130,9 @@ impl Obstacle {
     #[inline]
     pub fn distance_to_segment(&self, a: &Point, b: &Point) -> f64 {
         match &self.region {
-            Region::Circle { center, radius } => (point_segment_distance(center, a, b) - radius).max(0.0),
+            Region::Circle { center, radius } => {
+                (point_segment_distance(center, a, b) - radius).max(0.0)
+            }
             Region::Convex(v) => polygon_segment_distance(v, a, b, |p| convex_contains(v, p)),
             Region::Simple(v) => polygon_segment_distance(v, a, b, |p| point_in_poly2d(p, v)),
         }
@@ -144,7 +151,9 @@ fn cross(a: Vector2<f64>, b: Vector2<f64>) -> f64 {
 
 fn signed_area(v: &[Point]) -> f64 {
     let n = v.len();
-    0.5 * (0..n).map(|i| cross(v[i].coords, v[(i + 1) % n].coords)).sum::<f64>()
+    0.5 * (0..n)
+        .map(|i| cross(v[i].coords, v[(i + 1) % n].coords))
+        .sum::<f64>()
 }
 
 /// Counter-clockwise `v` turns left (or goes straight) at every vertex.
@@ -160,6 +169,11 @@ fn convex_contains(v: &[Point], p: &Point) -> bool {
 
 #[inline]
 pub(crate) fn point_segment_distance(p: &Point, a: &Point, b: &Point) -> f64 {
+    point_segment_distance_sq(p, a, b).sqrt()
+}
+
+#[inline]
+fn point_segment_distance_sq(p: &Point, a: &Point, b: &Point) -> f64 {
     let ab = b - a;
     let length_sq = ab.norm_squared();
     let t = if length_sq > 0.0 {
@@ -167,7 +181,7 @@ pub(crate) fn point_segment_distance(p: &Point, a: &Point, b: &Point) -> f64 {
     } else {
         0.0
     };
-    (p - (a + ab * t)).norm()
+    (p - (a + ab * t)).norm_squared()
 }
 
 /// Whether the closed segments `ab` and `cd` share a point.
@@ -175,7 +189,9 @@ pub(crate) fn point_segment_distance(p: &Point, a: &Point, b: &Point) -> f64 {
 fn segments_touch(a: &Point, b: &Point, c: &Point, d: &Point) -> bool {
     let (d1, d2) = (cross(b - a, c - a), cross(b - a, d - a));
     let (d3, d4) = (cross(d - c, a - c), cross(d - c, b - c));
-    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)) {
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
         return true;
     }
     // Touching or collinear cases: an endpoint on the other segment.
@@ -193,21 +209,26 @@ fn on_segment(a: &Point, b: &Point, p: &Point) -> bool {
 /// 0 when the segment crosses the boundary or lies inside; else the least distance
 /// between the segment and the boundary edges.
 #[inline]
-fn polygon_segment_distance(v: &[Point], a: &Point, b: &Point, contains: impl Fn(&Point) -> bool) -> f64 {
+fn polygon_segment_distance(
+    v: &[Point],
+    a: &Point,
+    b: &Point,
+    contains: impl Fn(&Point) -> bool,
+) -> f64 {
     let n = v.len();
-    let mut best = f64::INFINITY;
+    let mut best = f64::INFINITY; // squared
     for i in 0..n {
         let (p, q) = (&v[i], &v[(i + 1) % n]);
         if segments_touch(a, b, p, q) {
             return 0.0;
         }
         best = best
-            .min(point_segment_distance(a, p, q))
-            .min(point_segment_distance(b, p, q))
-            .min(point_segment_distance(p, a, b));
+            .min(point_segment_distance_sq(a, p, q))
+            .min(point_segment_distance_sq(b, p, q))
+            .min(point_segment_distance_sq(p, a, b));
     }
     // No crossing: the segment is wholly inside or wholly outside.
-    if contains(a) { 0.0 } else { best }
+    if contains(a) { 0.0 } else { best.sqrt() }
 }
 
 /// A usable polygon has at least 3 vertices, an area, and no edge meeting another except
@@ -220,7 +241,11 @@ pub fn check_simple_polygon(v: &[Point]) -> Result<(), Problem> {
     if n < 3 {
         return Err(Problem::TooFewVertices(n));
     }
-    let scale = v.iter().map(|p| p.coords.amax()).fold(0.0, f64::max).max(1e-300);
+    let scale = v
+        .iter()
+        .map(|p| p.coords.amax())
+        .fold(0.0, f64::max)
+        .max(1e-300);
     if signed_area(v).abs() <= 1e-12 * scale * scale || (0..n).any(|i| v[i] == v[(i + 1) % n]) {
         return Err(Problem::Degenerate);
     }
@@ -232,7 +257,8 @@ pub fn check_simple_polygon(v: &[Point]) -> Result<(), Problem> {
                 // Neighbours share a vertex; they may not fold back along each other.
                 let shared_first = j == i + 1;
                 let (shared, other_a, other_b) = if shared_first { (b, a, d) } else { (a, b, c) };
-                cross(other_a - shared, other_b - shared) == 0.0 && (other_a - shared).dot(&(other_b - shared)) > 0.0
+                cross(other_a - shared, other_b - shared) == 0.0
+                    && (other_a - shared).dot(&(other_b - shared)) > 0.0
             } else {
                 segments_touch(a, b, c, d)
             };

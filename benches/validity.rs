@@ -1,0 +1,95 @@
+//! The validity check's cost: one state (shape, 64 samples, broad and narrow phase) against
+//! the obstacle count, and motions in both modes.
+use std::hint::black_box;
+use std::path::Path;
+
+use beamplan::scene::{Config, Scene};
+use beamplan::space::ConfigSpace;
+use beamplan::validity::{MotionCheck, ValidityChecker};
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// A 10 x 10 workspace with `n` obstacles (circles and rotated squares) of total area
+/// about 10 % of the workspace, and an inextensible Koh-Liu object of length 1.
+fn field(n: usize) -> Scene {
+    let mut rng = ChaCha8Rng::seed_from_u64(n as u64);
+    let size = (10.0 / (std::f64::consts::PI * n as f64)).sqrt();
+    let mut text = String::from(
+        "name = \"field\"\n[workspace]\nbounds = [[0.0, 0.0], [10.0, 10.0]]\n[object]\nlength = 1.0\nradius = 0.01\ndelta = [-0.5, 0.5]\nphi = [-1.0, 1.0]\n",
+    );
+    for i in 0..n {
+        let (x, y) = (rng.random_range(0.5..9.5), rng.random_range(0.5..9.5));
+        if i % 2 == 0 {
+            text +=
+                &format!("[[obstacles]]\ncircle = {{ center = [{x}, {y}], radius = {size} }}\n");
+        } else {
+            let angle: f64 = rng.random_range(0.0..1.5);
+            text += &format!(
+                "[[obstacles]]\nrectangle = {{ center = [{x}, {y}], half_extents = [{h}, {h}], angle = {angle} }}\n",
+                h = 0.886 * size
+            );
+        }
+    }
+    text += "[query]\nstart = [0.1, 0.1, 0.0, 0.0, 0.0]\ngoal = [0.1, 0.1, 0.0, 0.0, 0.0]\n";
+    Scene::parse(Path::new("field.toml"), &text).unwrap()
+}
+
+fn states(scene: &Scene, count: usize) -> Vec<Config> {
+    let space = ConfigSpace::new(scene);
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    (0..count).map(|_| space.sample(&mut rng)).collect()
+}
+
+fn state_check(c: &mut Criterion) {
+    let mut group = c.benchmark_group("validity/state_64_samples");
+    group.throughput(Throughput::Elements(1));
+    for n in [1, 4, 10, 20, 100, 1000] {
+        let scene = field(n);
+        let queries = states(&scene, 512);
+        let mut checker = ValidityChecker::new(&scene).unwrap();
+        let mut i = 0;
+        group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| {
+                i += 1;
+                black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
+            })
+        });
+    }
+    group.finish();
+}
+
+fn motion_check(c: &mut Criterion) {
+    let mut group = c.benchmark_group("validity/motion");
+    let scene = field(20);
+    let space = ConfigSpace::new(&scene);
+    let mut probe = ValidityChecker::new(&scene).unwrap();
+    let valid: Vec<Config> = states(&scene, 4000)
+        .into_iter()
+        .filter(|q| probe.check_state(q).is_ok())
+        .collect();
+    // Motions of about a tenth of the workspace, as a planner's steps.
+    let motions: Vec<(Config, Config)> = valid
+        .windows(2)
+        .map(|w| (w[0], space.interpolate(&w[0], &w[1], 0.1)))
+        .collect();
+    for mode in [MotionCheck::Discrete, MotionCheck::Certified] {
+        let mut checker = ValidityChecker::new(&scene).unwrap().with_mode(mode);
+        let mut i = 0;
+        group.bench_function(format!("{mode:?}"), |b| {
+            b.iter(|| {
+                i += 1;
+                let (a, q) = &motions[i % motions.len()];
+                black_box(checker.check_motion(a, q))
+            })
+        });
+        println!(
+            "{mode:?}: {:.1} states per motion",
+            checker.counts.states as f64 / checker.counts.motions as f64
+        );
+    }
+    group.finish();
+}
+
+criterion_group!(benches, state_check, motion_check);
+criterion_main!(benches);

@@ -1,0 +1,108 @@
+//! The command line as a user runs it.
+
+use std::process::Command;
+
+fn beamplan(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_beamplan"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap(),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn shape_json_follows_the_contract() {
+    let (code, out, _) = beamplan(&[
+        "shape",
+        "--length",
+        "1",
+        "--delta",
+        "-0.3",
+        "--phi",
+        "0.5",
+        "--samples",
+        "9",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 9);
+    assert_eq!(points[0], serde_json::json!([0.0, 0.0]));
+    let span = v["span"].as_f64().unwrap();
+    assert_eq!(points[8], serde_json::json!([span, -0.3]));
+    assert!((v["arc_length"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    assert!(v["energy"].as_f64().unwrap() > 0.0);
+    // Extensible: the span is the length.
+    let (_, out, _) = beamplan(&[
+        "shape",
+        "--length",
+        "2",
+        "--delta",
+        "0.1",
+        "--phi",
+        "0",
+        "--extensible",
+        "--model",
+        "cubic",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["span"].as_f64().unwrap(), 2.0);
+    assert_eq!(v["points"].as_array().unwrap().len(), 64);
+}
+
+#[test]
+fn shape_rejects_bad_input_with_status_2() {
+    for (args, needle) in [
+        (vec!["--delta", "1.2", "--phi", "0"], "delta = 1.2"),
+        (vec!["--delta", "0.1", "--phi", "1.6"], "phi = 1.6"),
+        (
+            vec!["--delta", "0.1", "--phi", "0", "--samples", "1"],
+            "samples = 1",
+        ),
+        (
+            vec!["--delta", "0.1", "--phi", "0", "--model", "spline"],
+            "spline",
+        ),
+        (vec!["--delta", "nan", "--phi", "0"], "delta = NaN"),
+    ] {
+        let mut all = vec!["shape", "--length", "1"];
+        all.extend(args);
+        let (code, out, err) = beamplan(&all);
+        assert_eq!(code, 2, "{all:?}");
+        assert!(out.is_empty());
+        assert!(err.contains(needle), "{err} lacks {needle}");
+    }
+}
+
+#[test]
+fn check_reports_shipped_scenes_valid_and_bad_ones_invalid() {
+    let (code, out, _) = beamplan(&["check", "scenes/wall-gap.toml"]);
+    assert_eq!(code, 0, "{out}");
+    assert!(
+        out.contains("obstacles: 2") && out.contains("start [0.4, 1.5, 0, 0.3, 0.5]: valid"),
+        "{out}"
+    );
+    let dir = std::env::temp_dir().join(format!("beamplan-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("colliding.toml");
+    let text = std::fs::read_to_string("scenes/wall-gap.toml")
+        .unwrap()
+        .replace("goal = [2.6, 1.5", "goal = [1.5, 1.0");
+    std::fs::write(&bad, text).unwrap();
+    let (code, out, _) = beamplan(&["check", bad.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(
+        out.contains("goal [1.5, 1, 0, -0.3, -0.5]: INVALID: the object hits obstacle"),
+        "{out}"
+    );
+    let (code, _, err) = beamplan(&["check", dir.join("missing.toml").to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("missing.toml"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
