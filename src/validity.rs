@@ -115,20 +115,6 @@ impl<'s> ValidityChecker<'s> {
         self
     }
 
-    pub fn with_resolution(mut self, resolution: f64) -> Self {
-        self.resolution = resolution;
-        self
-    }
-
-    pub fn space(&self) -> &ConfigSpace {
-        &self.space
-    }
-
-    /// The curve of `q` in world coordinates at the scene's samples (as last computed).
-    pub fn world_points(&self) -> &[Point] {
-        &self.world
-    }
-
     /// `Ok(())` when the state's curve keeps clearance > radius; else why not.
     pub fn check_state(&mut self, q: &Config) -> Result<(), Invalidity> {
         self.margin(q, 0.0).map(|_| ())

@@ -189,3 +189,53 @@ fn coarse_samples_never_pass_a_curve_the_fine_check_rejects() {
         "too few rejections to mean anything: {rejected}"
     );
 }
+
+/// The closed-form segment distances agree with parry2d's general (GJK) distance query
+/// on the obstacles' parry shapes, for segments outside every obstacle.
+#[test]
+fn segment_distances_match_parry() {
+    use beamplan::beam::Point;
+    use parry2d_f64::query;
+    use parry2d_f64::shape::Segment;
+    let scene = scene(
+        "",
+        "[[obstacles]]\ncircle = { center = [1.0, 1.0], radius = 0.3 }\n\
+         [[obstacles]]\nrectangle = { center = [3.0, 1.0], half_extents = [0.4, 0.2], angle = 0.7 }\n\
+         [[obstacles]]\npolygon = [[1.0, 2.0], [1.5, 1.8], [2.0, 2.2], [1.4, 2.6]]\n\
+         [[obstacles]]\npolygon = [[2.5, 2.0], [3.5, 2.0], [3.5, 2.8], [3.3, 2.8], [3.3, 2.2], [2.7, 2.2], [2.7, 2.8], [2.5, 2.8]]",
+    );
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    let mut compared = 0;
+    for _ in 0..20_000 {
+        let a = Point::new(rng.random_range(0.0..4.0), rng.random_range(0.0..3.0));
+        let b =
+            a + nalgebra::Vector2::new(rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3));
+        for obstacle in &scene.obstacles {
+            let ours = obstacle.distance_to_segment(&a, &b);
+            let (shape, pose) = obstacle.parry_shape();
+            let theirs = query::distance(
+                &nalgebra::Isometry2::identity(),
+                &Segment::new(a, b),
+                pose,
+                shape.as_ref(),
+            )
+            .unwrap();
+            // parry's non-convex polygon is its boundary: equal whenever the segment is outside.
+            if ours > 0.0 {
+                assert!(
+                    (ours - theirs).abs() < 1e-9,
+                    "obstacle {}: {ours} vs {theirs}",
+                    obstacle.index
+                );
+                compared += 1;
+            } else {
+                assert!(
+                    theirs < 1e-9 || obstacle.index == 3,
+                    "obstacle {}: 0 vs {theirs}",
+                    obstacle.index
+                );
+            }
+        }
+    }
+    assert!(compared > 50_000);
+}

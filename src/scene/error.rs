@@ -70,13 +70,3 @@ pub enum SceneError {
         problem: Problem,
     },
 }
-
-impl SceneError {
-    /// The problem with a value, when the file parsed.
-    pub fn problem(&self) -> Option<&Problem> {
-        match self {
-            SceneError::Invalid { problem, .. } => Some(problem),
-            _ => None,
-        }
-    }
-}

@@ -116,15 +116,6 @@ impl Obstacle {
         (&self.shape, &self.pose)
     }
 
-    /// Whether the point lies inside (or on) the obstacle.
-    pub fn contains(&self, p: &Point) -> bool {
-        match &self.region {
-            Region::Circle { center, radius } => (p - center).norm_squared() <= radius * radius,
-            Region::Convex(v) => convex_contains(v, p),
-            Region::Simple(v) => point_in_poly2d(p, v),
-        }
-    }
-
     /// Distance from the segment `ab` to the obstacle; 0 where they touch or the segment
     /// lies inside.
     #[inline]
