@@ -1,3 +1,4 @@
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -17,15 +18,16 @@ pub struct CheckArgs {
 /// valid, 2 when the file is bad or either is invalid.
 pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
     let scene = Scene::load(&args.scene)?;
-    describe(&scene);
+    let mut out = std::io::stdout().lock();
+    describe(&mut out, &scene)?;
     let mut checker = ValidityChecker::new(&scene)?;
     let mut ok = true;
     for (name, q) in [("start", scene.start), ("goal", scene.goal)] {
         match checker.check_state(&q) {
-            Ok(()) => println!("{name} {}: valid", format_config(&q)),
+            Ok(()) => writeln!(out, "{name} {}: valid", format_config(&q))?,
             Err(why) => {
                 ok = false;
-                println!("{name} {}: INVALID: {why}", format_config(&q));
+                writeln!(out, "{name} {}: INVALID: {why}", format_config(&q))?;
             }
         }
     }
@@ -41,18 +43,20 @@ fn format_config(q: &Config) -> String {
     format!("[{x}, {y}, {t}, {d}, {p}]")
 }
 
-fn describe(scene: &Scene) {
-    println!("scene \"{}\" ({})", scene.name, scene.path.display());
+fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
+    writeln!(out, "scene \"{}\" ({})", scene.name, scene.path.display())?;
     if let Some(d) = &scene.description {
-        println!("  {d}");
+        writeln!(out, "  {d}")?;
     }
     let w = &scene.workspace;
-    println!(
+    writeln!(
+        out,
         "workspace [{}, {}] x [{}, {}]",
         w.min.x, w.max.x, w.min.y, w.max.y
-    );
+    )?;
     let o = &scene.object;
-    println!(
+    writeln!(
+        out,
         "object: {} {}, length {}, radius {}, {} samples, delta in [{}, {}], phi in [{}, {}]",
         if o.extensible {
             "extensible"
@@ -67,8 +71,8 @@ fn describe(scene: &Scene) {
         o.delta.max,
         o.phi.min,
         o.phi.max
-    );
-    println!("obstacles: {}", scene.obstacles.len());
+    )?;
+    writeln!(out, "obstacles: {}", scene.obstacles.len())?;
     for obstacle in &scene.obstacles {
         let what = match &obstacle.kind {
             ObstacleKind::Circle { center, radius } => {
@@ -84,11 +88,13 @@ fn describe(scene: &Scene) {
             ),
             ObstacleKind::Polygon { vertices } => format!("polygon of {} vertices", vertices.len()),
         };
-        println!("  [{}] {what}", obstacle.index);
+        writeln!(out, "  [{}] {what}", obstacle.index)?;
     }
     let p = &scene.planner;
-    println!(
+    writeln!(
+        out,
         "planner: {}, seed {}, time limit {} s, resolution {}",
         p.algorithm, p.seed, p.time_limit, p.resolution
-    );
+    )?;
+    Ok(())
 }
