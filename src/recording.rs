@@ -7,6 +7,8 @@ use std::path::{Path, PathBuf};
 
 use rerun::{RecordingStream, RecordingStreamBuilder};
 
+use crate::output::temporary_path;
+
 /// Application id under which every beamplan recording is filed in the viewer.
 pub const APPLICATION_ID: &str = "beamplan";
 
@@ -79,12 +81,4 @@ impl FileRecording {
         }
         result.map(|()| self.path)
     }
-}
-
-/// `dir/.name.tmp-PID`: same directory (so the rename is atomic), hidden, per process.
-pub(crate) fn temporary_path(path: &Path) -> PathBuf {
-    let name = path
-        .file_name()
-        .map_or_else(|| "output".into(), |n| n.to_string_lossy());
-    path.with_file_name(format!(".{name}.tmp-{}", std::process::id()))
 }

@@ -1,6 +1,7 @@
 //! The `beamplan` command line (see `shared/spec/SCENES.md` for the contract).
 
 mod check;
+mod plan;
 mod shape;
 
 use std::process::ExitCode;
@@ -19,6 +20,8 @@ pub enum CliError {
     Scene(#[from] crate::scene::SceneError),
     #[error("cannot write the output: {0}")]
     Output(#[from] std::io::Error),
+    #[error("cannot write {0}: {1}; any earlier file there is untouched")]
+    Write(std::path::PathBuf, std::io::Error),
 }
 
 #[derive(Debug, Parser)]
@@ -36,6 +39,8 @@ struct Cli {
 enum Command {
     /// Compute one beam shape in its local frame.
     Shape(shape::ShapeArgs),
+    /// Plan a motion from the scene's start to its goal (exit 0 solved, 1 not in time, 2 bad input).
+    Plan(plan::PlanArgs),
     /// Load a scene, describe it, and check its start and goal (exit 0 valid, 2 not).
     Check(check::CheckArgs),
 }
@@ -46,6 +51,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Shape(args) => shape::run(&args),
         Command::Check(args) => check::run(&args),
+        Command::Plan(args) => plan::run(&args),
     };
     match result {
         Ok(code) => code,

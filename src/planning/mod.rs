@@ -1,0 +1,253 @@
+//! Sampling-based planners with the beam as steering function.
+//!
+//! As in OMPL, the pieces are small interfaces: a [`StateSpace`] (sampling, distance,
+//! interpolation), a [`Validity`] (state and motion checks), a [`Termination`] condition,
+//! and an [`Outcome`]. The planners are generic over the first two, so the hot path is
+//! monomorphised. Every decision depends only on the seed; wall time only stops a run.
+
+mod nearest;
+mod path;
+mod prm;
+mod rrt;
+mod rrt_star;
+
+use std::time::{Duration, Instant};
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+pub use nearest::NearestTree;
+pub use path::{path_energy, path_length, shortcut};
+pub use prm::Prm;
+
+use crate::scene::Config;
+use crate::space::ConfigSpace;
+use crate::validity::{CheckCounts, Invalidity, MotionOutcome, ValidityChecker};
+
+/// Sampling, distance and interpolation of configurations.
+pub trait StateSpace {
+    fn sample(&self, rng: &mut ChaCha8Rng) -> Config;
+    fn distance(&self, a: &Config, b: &Config) -> f64;
+    fn interpolate(&self, a: &Config, b: &Config, t: f64) -> Config;
+    /// A point of R^6 whose Euclidean distances are [`StateSpace::distance`].
+    fn embed(&self, q: &Config) -> [f64; 6];
+}
+
+impl StateSpace for ConfigSpace {
+    fn sample(&self, rng: &mut ChaCha8Rng) -> Config {
+        ConfigSpace::sample(self, rng)
+    }
+    fn distance(&self, a: &Config, b: &Config) -> f64 {
+        ConfigSpace::distance(self, a, b)
+    }
+    fn interpolate(&self, a: &Config, b: &Config, t: f64) -> Config {
+        ConfigSpace::interpolate(self, a, b, t)
+    }
+    fn embed(&self, q: &Config) -> [f64; 6] {
+        ConfigSpace::embed(self, q)
+    }
+}
+
+/// State and motion validity ("the local planner").
+pub trait Validity {
+    fn check_state(&mut self, q: &Config) -> Result<(), Invalidity>;
+    /// From a valid `a` to `b`.
+    fn check_motion(&mut self, a: &Config, b: &Config) -> MotionOutcome;
+    fn counts(&self) -> CheckCounts;
+}
+
+impl Validity for ValidityChecker<'_> {
+    fn check_state(&mut self, q: &Config) -> Result<(), Invalidity> {
+        ValidityChecker::check_state(self, q)
+    }
+    fn check_motion(&mut self, a: &Config, b: &Config) -> MotionOutcome {
+        ValidityChecker::check_motion(self, a, b)
+    }
+    fn counts(&self) -> CheckCounts {
+        self.counts
+    }
+}
+
+/// When a planner stops: any of a deadline, an iteration count, and (for anytime planners)
+/// the first solution.
+#[derive(Debug, Clone, Copy)]
+pub struct Termination {
+    deadline: Option<Instant>,
+    max_iterations: Option<u64>,
+    first_solution: bool,
+}
+
+impl Termination {
+    /// Never stops by itself; combine with the builders below.
+    pub fn none() -> Termination {
+        Termination {
+            deadline: None,
+            max_iterations: None,
+            first_solution: false,
+        }
+    }
+    /// Stop `seconds` from now.
+    pub fn time_limit(self, seconds: f64) -> Termination {
+        Termination {
+            deadline: Some(Instant::now() + Duration::from_secs_f64(seconds.max(0.0))),
+            ..self
+        }
+    }
+    pub fn iterations(self, n: u64) -> Termination {
+        Termination {
+            max_iterations: Some(n),
+            ..self
+        }
+    }
+    /// Anytime planners stop at their first solution.
+    pub fn first_solution(self) -> Termination {
+        Termination {
+            first_solution: true,
+            ..self
+        }
+    }
+    pub fn stops_at_first_solution(&self) -> bool {
+        self.first_solution
+    }
+    /// Whether to stop before iteration number `iteration` (0-based).
+    pub fn reached(&self, iteration: u64) -> bool {
+        self.max_iterations.is_some_and(|n| iteration >= n)
+            || self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    Solved,
+    /// The termination condition came first.
+    TimedOut,
+    InvalidStart(Invalidity),
+    InvalidGoal(Invalidity),
+}
+
+/// What a run did.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Stats {
+    pub iterations: u64,
+    /// Nodes of the tree(s) or roadmap.
+    pub graph_size: usize,
+    pub states_checked: u64,
+    pub motions_checked: u64,
+    pub time_s: f64,
+}
+
+/// A run's result: the outcome and, when solved, the path from start to goal.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    pub outcome: Outcome,
+    pub path: Vec<Config>,
+    pub stats: Stats,
+}
+
+/// One planning query: the space, the checker, the ends, the step and the random stream.
+pub struct Query<'a, S, V> {
+    pub space: &'a S,
+    pub validity: &'a mut V,
+    pub start: Config,
+    pub goal: Config,
+    /// Largest configuration distance one extension covers.
+    pub step: f64,
+    pub rng: ChaCha8Rng,
+}
+
+impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
+    pub fn new(space: &'a S, validity: &'a mut V, start: Config, goal: Config, step: f64, seed: u64) -> Self {
+        Query {
+            space,
+            validity,
+            start,
+            goal,
+            step,
+            rng: ChaCha8Rng::seed_from_u64(seed),
+        }
+    }
+
+    /// `Err` with the outcome when the start or goal is invalid.
+    fn check_ends(&mut self) -> Result<(), Outcome> {
+        self.validity.check_state(&self.start).map_err(Outcome::InvalidStart)?;
+        self.validity.check_state(&self.goal).map_err(Outcome::InvalidGoal)?;
+        Ok(())
+    }
+
+    /// `to` moved at most `step` from `from`.
+    fn steer(&self, from: &Config, to: &Config) -> Config {
+        let d = self.space.distance(from, to);
+        if d > self.step {
+            self.space.interpolate(from, to, self.step / d)
+        } else {
+            *to
+        }
+    }
+}
+
+/// The planners beamplan offers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Algorithm {
+    Prm,
+    Rrt,
+    RrtConnect,
+    RrtStar,
+}
+
+impl Algorithm {
+    pub const ALL: [Algorithm; 4] = [Algorithm::Prm, Algorithm::Rrt, Algorithm::RrtConnect, Algorithm::RrtStar];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Prm => "prm",
+            Algorithm::Rrt => "rrt",
+            Algorithm::RrtConnect => "rrt-connect",
+            Algorithm::RrtStar => "rrt-star",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Algorithm> {
+        Algorithm::ALL.into_iter().find(|a| a.name() == name)
+    }
+
+    /// Runs the planner on the query.
+    pub fn solve<S: StateSpace, V: Validity>(self, query: &mut Query<S, V>, termination: &Termination) -> Plan {
+        let started = Instant::now();
+        let before = query.validity.counts();
+        let mut plan = match query.check_ends() {
+            Err(outcome) => Plan {
+                outcome,
+                path: Vec::new(),
+                stats: Stats::default(),
+            },
+            Ok(()) => match self {
+                Algorithm::Prm => Prm::new().solve(query, termination),
+                Algorithm::Rrt => rrt::solve(query, termination, false),
+                Algorithm::RrtConnect => rrt::solve(query, termination, true),
+                Algorithm::RrtStar => rrt_star::solve(query, termination),
+            },
+        };
+        let after = query.validity.counts();
+        plan.stats.states_checked = after.states - before.states;
+        plan.stats.motions_checked = after.motions - before.motions;
+        plan.stats.time_s = started.elapsed().as_secs_f64();
+        plan
+    }
+}
+
+/// The extension step for a scene: a third of the object's length, at least 10 resolutions.
+pub fn default_step(length: f64, resolution: f64) -> f64 {
+    (length / 3.0).max(10.0 * resolution)
+}
+
+/// Walks parent links from `node` to the root; returns root first.
+fn trace(nodes: &[Config], parents: &[usize], mut node: usize) -> Vec<Config> {
+    let mut path = vec![nodes[node]];
+    while parents[node] != node {
+        node = parents[node];
+        path.push(nodes[node]);
+    }
+    path.reverse();
+    path
+}

@@ -1,0 +1,96 @@
+//! RRT* (k-nearest variant): an anytime, asymptotically optimal tree for the
+//! configuration path length.
+
+use rand::Rng;
+
+use super::{trace, NearestTree, Outcome, Plan, Query, StateSpace, Stats, Termination, Validity};
+
+
+const GOAL_BIAS: f64 = 0.05;
+
+pub(super) fn solve<S: StateSpace, V: Validity>(query: &mut Query<S, V>, termination: &Termination) -> Plan {
+    let mut nodes = vec![query.start];
+    let mut parents = vec![0usize];
+    let mut costs = vec![0.0f64];
+    let mut children: Vec<Vec<usize>> = vec![Vec::new()];
+    let mut nearest = NearestTree::new();
+    nearest.add(query.space, &query.start, 0);
+    // Nodes with a valid motion to the goal.
+    let mut goal_links: Vec<usize> = Vec::new();
+    let mut iteration = 0;
+    loop {
+        if termination.reached(iteration) || (termination.stops_at_first_solution() && !goal_links.is_empty()) {
+            break;
+        }
+        iteration += 1;
+        let target = if query.rng.random_bool(GOAL_BIAS) { query.goal } else { query.space.sample(&mut query.rng) };
+        let near = nearest.nearest(query.space, &target);
+        let to = query.steer(&nodes[near], &target);
+        // A zero-length extension adds nothing (and a k-d tree cannot split equal points).
+        if to == nodes[near] || !query.validity.check_motion(&nodes[near], &to).valid {
+            continue;
+        }
+        // k-nearest RRT*: k = 2e ln(n) neighbours keeps asymptotic optimality without a
+        // radius to tune against the space's volume.
+        let k = (2.0 * std::f64::consts::E * (nodes.len() as f64 + 1.0).ln()).ceil() as usize;
+        let neighbours = nearest.k_nearest(query.space, &to, k);
+        let (mut parent, mut cost) = (near, costs[near] + query.space.distance(&nodes[near], &to));
+        for &m in &neighbours {
+            let c = costs[m] + query.space.distance(&nodes[m], &to);
+            if m != near && c < cost && query.validity.check_motion(&nodes[m], &to).valid {
+                (parent, cost) = (m, c);
+            }
+        }
+        let new = nodes.len();
+        nodes.push(to);
+        parents.push(parent);
+        costs.push(cost);
+        children.push(Vec::new());
+        children[parent].push(new);
+        nearest.add(query.space, &to, new);
+        for &m in &neighbours {
+            let c = cost + query.space.distance(&to, &nodes[m]);
+            if m != parent && c < costs[m] && query.validity.check_motion(&to, &nodes[m]).valid {
+                let old = parents[m];
+                children[old].retain(|&k| k != m);
+                parents[m] = new;
+                children[new].push(m);
+                // Lower the whole subtree's costs by the same amount.
+                let drop = costs[m] - c;
+                let mut stack = vec![m];
+                while let Some(k) = stack.pop() {
+                    costs[k] -= drop;
+                    stack.extend(children[k].iter().copied());
+                }
+            }
+        }
+        if query.space.distance(&to, &query.goal) <= query.step && (to == query.goal || query.validity.check_motion(&to, &query.goal).valid) {
+            goal_links.push(new);
+        }
+    }
+    let best = goal_links
+        .iter()
+        .copied()
+        .min_by(|&a, &b| {
+            let ca = costs[a] + query.space.distance(&nodes[a], &query.goal);
+            let cb = costs[b] + query.space.distance(&nodes[b], &query.goal);
+            ca.total_cmp(&cb).then(a.cmp(&b))
+        });
+    let path = best.map(|b| {
+        let mut path = trace(&nodes, &parents, b);
+        if nodes[b] != query.goal {
+            path.push(query.goal);
+        }
+        path
+    });
+    Plan {
+        outcome: if path.is_some() { Outcome::Solved } else { Outcome::TimedOut },
+        path: path.unwrap_or_default(),
+        stats: Stats {
+            iterations: iteration,
+            graph_size: nodes.len(),
+            ..Stats::default()
+        },
+    }
+}
+
