@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 
 /// `dir/.name.tmp-PID`: same directory (so the rename is atomic), hidden, per process.
 pub fn temporary_path(path: &Path) -> PathBuf {
-    let name = path.file_name().map_or_else(|| "output".into(), |n| n.to_string_lossy());
+    let name = path
+        .file_name()
+        .map_or_else(|| "output".into(), |n| n.to_string_lossy());
     path.with_file_name(format!(".{name}.tmp-{}", std::process::id()))
 }
 

@@ -106,3 +106,88 @@ fn check_reports_shipped_scenes_valid_and_bad_ones_invalid() {
     assert!(err.contains("missing.toml"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn plan_writes_the_path_file_deterministically() {
+    let dir = std::env::temp_dir().join(format!("beamplan-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let files = [dir.join("a.json"), dir.join("b.json")];
+    for f in &files {
+        let (code, out, err) = beamplan(&[
+            "plan",
+            "scenes/wall-gap.toml",
+            "--seed",
+            "7",
+            "--json",
+            f.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{out}{err}");
+        assert!(out.contains("solved by rrt-connect"), "{out}");
+    }
+    let read = |f: &std::path::PathBuf| {
+        serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(f).unwrap()).unwrap()
+    };
+    let (a, b) = (read(&files[0]), read(&files[1]));
+    assert_eq!(a["waypoints"], b["waypoints"]);
+    assert_eq!(a["scene"], "wall-gap");
+    assert_eq!(a["algorithm"], "rrt-connect");
+    assert_eq!(a["seed"], 7);
+    assert_eq!(a["solved"], true);
+    assert_eq!(a["object"]["model"], "koh-liu");
+    let waypoints = a["waypoints"].as_array().unwrap();
+    assert_eq!(waypoints[0], serde_json::json!([0.4, 1.5, 0.0, 0.3, 0.5]));
+    assert_eq!(
+        waypoints[waypoints.len() - 1],
+        serde_json::json!([2.6, 1.5, 0.0, -0.3, -0.5])
+    );
+    for key in [
+        "iterations",
+        "states_checked",
+        "motions_checked",
+        "graph_size",
+        "path_length",
+        "energy",
+        "time_s",
+    ] {
+        assert!(a[key].as_f64().unwrap() >= 0.0, "{key}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn plan_times_out_with_1_on_an_enclosed_goal_and_2_on_bad_input() {
+    let dir = std::env::temp_dir().join(format!("beamplan-enclosed-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // The goal sits in a closed box of four walls.
+    let walls = "[[obstacles]]\nrectangle = { center = [3.0, 0.9], half_extents = [0.8, 0.05] }\n[[obstacles]]\nrectangle = { center = [3.0, 2.1], half_extents = [0.8, 0.05] }\n[[obstacles]]\nrectangle = { center = [2.15, 1.5], half_extents = [0.05, 0.65] }\n[[obstacles]]\nrectangle = { center = [3.85, 1.5], half_extents = [0.05, 0.65] }\n[query]";
+    let text = std::fs::read_to_string("scenes/fig11-open.toml")
+        .unwrap()
+        .replace("[query]", walls)
+        .replace(
+            "goal = [2.5, 1.6, 0.6, 0.35, 0.8]",
+            "goal = [2.5, 1.5, 0.0, 0.0, 0.0]",
+        );
+    let enclosed = dir.join("enclosed.toml");
+    std::fs::write(&enclosed, text).unwrap();
+    let (code, out, _) = beamplan(&["plan", enclosed.to_str().unwrap(), "--time-limit", "0.5"]);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.contains("no path found"), "{out}");
+    let (code, _, err) = beamplan(&["plan", "scenes/wall-gap.toml", "--planner", "a-star"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("a-star"), "{err}");
+    let invalid_start = dir.join("start.toml");
+    std::fs::write(
+        &invalid_start,
+        std::fs::read_to_string("scenes/wall-gap.toml")
+            .unwrap()
+            .replace("start = [0.4, 1.5", "start = [1.5, 1.0"),
+    )
+    .unwrap();
+    let (code, _, err) = beamplan(&["plan", invalid_start.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("the start") && err.contains("hits obstacle"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

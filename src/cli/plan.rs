@@ -8,7 +8,9 @@ use serde::Serialize;
 
 use super::{CliError, EXIT_BAD_INPUT};
 use crate::beam::BeamModel;
-use crate::planning::{default_step, path_energy, path_length, shortcut, Algorithm, Outcome, Query, Termination};
+use crate::planning::{
+    Algorithm, Outcome, Query, Termination, default_step, path_energy, path_length, shortcut,
+};
 use crate::scene::{Problem, Scene, SceneError};
 use crate::validity::ValidityChecker;
 
@@ -69,8 +71,12 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
         key: key.to_string(),
         problem,
     };
-    let name = args.planner.clone().unwrap_or_else(|| scene.planner.algorithm.clone());
-    let algorithm = Algorithm::from_name(&name).ok_or_else(|| bad("--planner", Problem::UnknownPlanner(name.clone())))?;
+    let name = args
+        .planner
+        .clone()
+        .unwrap_or_else(|| scene.planner.algorithm.clone());
+    let algorithm = Algorithm::from_name(&name)
+        .ok_or_else(|| bad("--planner", Problem::UnknownPlanner(name.clone())))?;
     let seed = args.seed.unwrap_or(scene.planner.seed);
     let time_limit = args.time_limit.unwrap_or(scene.planner.time_limit);
     if !(time_limit.is_finite() && time_limit > 0.0) {
@@ -113,7 +119,8 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
     if let Some(file) = &args.json {
         let mut text = serde_json::to_vec_pretty(&report).map_err(std::io::Error::from)?;
         text.push(b'\n');
-        crate::output::write_atomically(file, &text).map_err(|e| CliError::Write(file.clone(), e))?;
+        crate::output::write_atomically(file, &text)
+            .map_err(|e| CliError::Write(file.clone(), e))?;
     }
     match &plan.outcome {
         Outcome::Solved => {
@@ -134,15 +141,29 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
             Ok(ExitCode::SUCCESS)
         }
         Outcome::TimedOut => {
-            println!("{}: no path found by {} within {time_limit} s ({} iterations, graph of {})", scene.name, algorithm.name(), report.iterations, report.graph_size);
+            println!(
+                "{}: no path found by {} within {time_limit} s ({} iterations, graph of {})",
+                scene.name,
+                algorithm.name(),
+                report.iterations,
+                report.graph_size
+            );
             Ok(ExitCode::from(1))
         }
         Outcome::InvalidStart(why) => {
-            eprintln!("error: {}: the start {:?} is invalid: {why}", args.scene.display(), scene.start.to_array());
+            eprintln!(
+                "error: {}: the start {:?} is invalid: {why}",
+                args.scene.display(),
+                scene.start.to_array()
+            );
             Ok(ExitCode::from(EXIT_BAD_INPUT))
         }
         Outcome::InvalidGoal(why) => {
-            eprintln!("error: {}: the goal {:?} is invalid: {why}", args.scene.display(), scene.goal.to_array());
+            eprintln!(
+                "error: {}: the goal {:?} is invalid: {why}",
+                args.scene.display(),
+                scene.goal.to_array()
+            );
             Ok(ExitCode::from(EXIT_BAD_INPUT))
         }
     }

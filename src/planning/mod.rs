@@ -157,7 +157,14 @@ pub struct Query<'a, S, V> {
 }
 
 impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
-    pub fn new(space: &'a S, validity: &'a mut V, start: Config, goal: Config, step: f64, seed: u64) -> Self {
+    pub fn new(
+        space: &'a S,
+        validity: &'a mut V,
+        start: Config,
+        goal: Config,
+        step: f64,
+        seed: u64,
+    ) -> Self {
         Query {
             space,
             validity,
@@ -170,8 +177,12 @@ impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
 
     /// `Err` with the outcome when the start or goal is invalid.
     fn check_ends(&mut self) -> Result<(), Outcome> {
-        self.validity.check_state(&self.start).map_err(Outcome::InvalidStart)?;
-        self.validity.check_state(&self.goal).map_err(Outcome::InvalidGoal)?;
+        self.validity
+            .check_state(&self.start)
+            .map_err(Outcome::InvalidStart)?;
+        self.validity
+            .check_state(&self.goal)
+            .map_err(Outcome::InvalidGoal)?;
         Ok(())
     }
 
@@ -196,7 +207,12 @@ pub enum Algorithm {
 }
 
 impl Algorithm {
-    pub const ALL: [Algorithm; 4] = [Algorithm::Prm, Algorithm::Rrt, Algorithm::RrtConnect, Algorithm::RrtStar];
+    pub const ALL: [Algorithm; 4] = [
+        Algorithm::Prm,
+        Algorithm::Rrt,
+        Algorithm::RrtConnect,
+        Algorithm::RrtStar,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -212,7 +228,11 @@ impl Algorithm {
     }
 
     /// Runs the planner on the query.
-    pub fn solve<S: StateSpace, V: Validity>(self, query: &mut Query<S, V>, termination: &Termination) -> Plan {
+    pub fn solve<S: StateSpace, V: Validity>(
+        self,
+        query: &mut Query<S, V>,
+        termination: &Termination,
+    ) -> Plan {
         let started = Instant::now();
         let before = query.validity.counts();
         let mut plan = match query.check_ends() {

@@ -16,7 +16,10 @@ pub fn path_length(space: &impl StateSpace, path: &[Config]) -> f64 {
 /// configuration distance travelled (trapezoids, one per `step` of distance at most).
 /// Configurations without a shape (never on a valid path) count as zero.
 pub fn path_energy(space: &impl StateSpace, beam: &Beam, path: &[Config], step: f64) -> f64 {
-    let energy = |q: &Config| beam.shape(q.delta, q.phi).map_or(0.0, |s| s.curvature_energy());
+    let energy = |q: &Config| {
+        beam.shape(q.delta, q.phi)
+            .map_or(0.0, |s| s.curvature_energy())
+    };
     let mut total = 0.0;
     for w in path.windows(2) {
         let d = space.distance(&w[0], &w[1]);
@@ -34,7 +37,12 @@ pub fn path_energy(space: &impl StateSpace, beam: &Beam, path: &[Config], step: 
 /// Random shortcutting: `attempts` times, pick two waypoints and, when the direct motion
 /// between them is valid, drop those in between. Every motion of the result is valid;
 /// the result depends only on the path and the random stream.
-pub fn shortcut(validity: &mut impl Validity, path: &mut Vec<Config>, rng: &mut ChaCha8Rng, attempts: usize) {
+pub fn shortcut(
+    validity: &mut impl Validity,
+    path: &mut Vec<Config>,
+    rng: &mut ChaCha8Rng,
+    attempts: usize,
+) {
     for _ in 0..attempts {
         if path.len() < 3 {
             return;

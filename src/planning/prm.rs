@@ -40,7 +40,11 @@ impl Prm {
     /// Adds a valid configuration and links it to its nearest nodes.
     fn insert<S: StateSpace, V: Validity>(&mut self, query: &mut Query<S, V>, q: Config) -> usize {
         let index = self.nodes.len();
-        let neighbours = if index == 0 { Vec::new() } else { self.nearest.k_nearest(query.space, &q, NEIGHBOURS) };
+        let neighbours = if index == 0 {
+            Vec::new()
+        } else {
+            self.nearest.k_nearest(query.space, &q, NEIGHBOURS)
+        };
         self.nodes.push(q);
         self.edges.push(Vec::new());
         self.components.push(index);
@@ -59,7 +63,11 @@ impl Prm {
 
     /// Grows the roadmap until start and goal are connected, then returns the shortest
     /// roadmap path between them.
-    pub fn solve<S: StateSpace, V: Validity>(&mut self, query: &mut Query<S, V>, termination: &Termination) -> Plan {
+    pub fn solve<S: StateSpace, V: Validity>(
+        &mut self,
+        query: &mut Query<S, V>,
+        termination: &Termination,
+    ) -> Plan {
         let start = self.insert(query, query.start);
         let goal = self.insert(query, query.goal);
         let mut iteration = 0;
@@ -79,7 +87,11 @@ impl Prm {
             }
         }
         Plan {
-            outcome: if path.is_some() { Outcome::Solved } else { Outcome::TimedOut },
+            outcome: if path.is_some() {
+                Outcome::Solved
+            } else {
+                Outcome::TimedOut
+            },
             path: path.unwrap_or_default(),
             stats: Stats {
                 iterations: iteration,

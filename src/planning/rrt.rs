@@ -2,7 +2,7 @@
 
 use rand::Rng;
 
-use super::{trace, NearestTree, Outcome, Plan, Query, StateSpace, Stats, Termination, Validity};
+use super::{NearestTree, Outcome, Plan, Query, StateSpace, Stats, Termination, Validity, trace};
 use crate::scene::Config;
 
 /// The share of RRT samples that are the goal.
@@ -41,7 +41,11 @@ enum Extension {
 }
 
 /// One step of `tree` toward `target`.
-fn extend<S: StateSpace, V: Validity>(query: &mut Query<S, V>, tree: &mut Tree, target: &Config) -> Extension {
+fn extend<S: StateSpace, V: Validity>(
+    query: &mut Query<S, V>,
+    tree: &mut Tree,
+    target: &Config,
+) -> Extension {
     let near = tree.nearest.nearest(query.space, target);
     let from = tree.nodes[near];
     let to = query.steer(&from, target);
@@ -57,8 +61,15 @@ fn extend<S: StateSpace, V: Validity>(query: &mut Query<S, V>, tree: &mut Tree, 
     }
 }
 
-pub(super) fn solve<S: StateSpace, V: Validity>(query: &mut Query<S, V>, termination: &Termination, connect: bool) -> Plan {
-    let mut trees = [Tree::new(query.space, query.start), Tree::new(query.space, query.goal)];
+pub(super) fn solve<S: StateSpace, V: Validity>(
+    query: &mut Query<S, V>,
+    termination: &Termination,
+    connect: bool,
+) -> Plan {
+    let mut trees = [
+        Tree::new(query.space, query.start),
+        Tree::new(query.space, query.goal),
+    ];
     // RRT-Connect alternates which tree extends toward the sample.
     let mut grow = 0;
     let mut iteration = 0;
@@ -80,7 +91,11 @@ pub(super) fn solve<S: StateSpace, V: Validity>(query: &mut Query<S, V>, termina
     };
     let graph_size = trees[0].nodes.len() + if connect { trees[1].nodes.len() } else { 0 };
     Plan {
-        outcome: if path.is_some() { Outcome::Solved } else { Outcome::TimedOut },
+        outcome: if path.is_some() {
+            Outcome::Solved
+        } else {
+            Outcome::TimedOut
+        },
         path: path.unwrap_or_default(),
         stats: Stats {
             iterations: iteration,
@@ -92,7 +107,11 @@ pub(super) fn solve<S: StateSpace, V: Validity>(query: &mut Query<S, V>, termina
 
 /// Extends one tree toward a sample, then the other greedily toward the new node; the
 /// path when they meet.
-fn connect_step<S: StateSpace, V: Validity>(query: &mut Query<S, V>, trees: &mut [Tree; 2], grow: usize) -> Option<Vec<Config>> {
+fn connect_step<S: StateSpace, V: Validity>(
+    query: &mut Query<S, V>,
+    trees: &mut [Tree; 2],
+    grow: usize,
+) -> Option<Vec<Config>> {
     let target = query.space.sample(&mut query.rng);
     let [t0, t1] = trees;
     let (a, b) = if grow == 0 { (t0, t1) } else { (t1, t0) };
@@ -120,7 +139,10 @@ fn connect_step<S: StateSpace, V: Validity>(query: &mut Query<S, V>, trees: &mut
 
 /// Extends the tree toward a sample (the goal, now and then) and tries the goal from the
 /// new node.
-fn rrt_step<S: StateSpace, V: Validity>(query: &mut Query<S, V>, tree: &mut Tree) -> Option<Vec<Config>> {
+fn rrt_step<S: StateSpace, V: Validity>(
+    query: &mut Query<S, V>,
+    tree: &mut Tree,
+) -> Option<Vec<Config>> {
     let target = if query.rng.random_bool(GOAL_BIAS) {
         query.goal
     } else {
@@ -133,7 +155,9 @@ fn rrt_step<S: StateSpace, V: Validity>(query: &mut Query<S, V>, tree: &mut Tree
     if q == query.goal {
         return Some(trace(&tree.nodes, &tree.parents, new));
     }
-    if query.space.distance(&q, &query.goal) <= query.step && query.validity.check_motion(&q, &query.goal).valid {
+    if query.space.distance(&q, &query.goal) <= query.step
+        && query.validity.check_motion(&q, &query.goal).valid
+    {
         let mut path = trace(&tree.nodes, &tree.parents, new);
         path.push(query.goal);
         return Some(path);

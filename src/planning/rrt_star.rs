@@ -3,12 +3,14 @@
 
 use rand::Rng;
 
-use super::{trace, NearestTree, Outcome, Plan, Query, StateSpace, Stats, Termination, Validity};
-
+use super::{NearestTree, Outcome, Plan, Query, StateSpace, Stats, Termination, Validity, trace};
 
 const GOAL_BIAS: f64 = 0.05;
 
-pub(super) fn solve<S: StateSpace, V: Validity>(query: &mut Query<S, V>, termination: &Termination) -> Plan {
+pub(super) fn solve<S: StateSpace, V: Validity>(
+    query: &mut Query<S, V>,
+    termination: &Termination,
+) -> Plan {
     let mut nodes = vec![query.start];
     let mut parents = vec![0usize];
     let mut costs = vec![0.0f64];
@@ -19,11 +21,17 @@ pub(super) fn solve<S: StateSpace, V: Validity>(query: &mut Query<S, V>, termina
     let mut goal_links: Vec<usize> = Vec::new();
     let mut iteration = 0;
     loop {
-        if termination.reached(iteration) || (termination.stops_at_first_solution() && !goal_links.is_empty()) {
+        if termination.reached(iteration)
+            || (termination.stops_at_first_solution() && !goal_links.is_empty())
+        {
             break;
         }
         iteration += 1;
-        let target = if query.rng.random_bool(GOAL_BIAS) { query.goal } else { query.space.sample(&mut query.rng) };
+        let target = if query.rng.random_bool(GOAL_BIAS) {
+            query.goal
+        } else {
+            query.space.sample(&mut query.rng)
+        };
         let near = nearest.nearest(query.space, &target);
         let to = query.steer(&nodes[near], &target);
         // A zero-length extension adds nothing (and a k-d tree cannot split equal points).
@@ -64,18 +72,17 @@ pub(super) fn solve<S: StateSpace, V: Validity>(query: &mut Query<S, V>, termina
                 }
             }
         }
-        if query.space.distance(&to, &query.goal) <= query.step && (to == query.goal || query.validity.check_motion(&to, &query.goal).valid) {
+        if query.space.distance(&to, &query.goal) <= query.step
+            && (to == query.goal || query.validity.check_motion(&to, &query.goal).valid)
+        {
             goal_links.push(new);
         }
     }
-    let best = goal_links
-        .iter()
-        .copied()
-        .min_by(|&a, &b| {
-            let ca = costs[a] + query.space.distance(&nodes[a], &query.goal);
-            let cb = costs[b] + query.space.distance(&nodes[b], &query.goal);
-            ca.total_cmp(&cb).then(a.cmp(&b))
-        });
+    let best = goal_links.iter().copied().min_by(|&a, &b| {
+        let ca = costs[a] + query.space.distance(&nodes[a], &query.goal);
+        let cb = costs[b] + query.space.distance(&nodes[b], &query.goal);
+        ca.total_cmp(&cb).then(a.cmp(&b))
+    });
     let path = best.map(|b| {
         let mut path = trace(&nodes, &parents, b);
         if nodes[b] != query.goal {
@@ -84,7 +91,11 @@ pub(super) fn solve<S: StateSpace, V: Validity>(query: &mut Query<S, V>, termina
         path
     });
     Plan {
-        outcome: if path.is_some() { Outcome::Solved } else { Outcome::TimedOut },
+        outcome: if path.is_some() {
+            Outcome::Solved
+        } else {
+            Outcome::TimedOut
+        },
         path: path.unwrap_or_default(),
         stats: Stats {
             iterations: iteration,
@@ -93,4 +104,3 @@ pub(super) fn solve<S: StateSpace, V: Validity>(query: &mut Query<S, V>, termina
         },
     }
 }
-
