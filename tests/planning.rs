@@ -124,3 +124,86 @@ fn same_seed_same_path_and_invalid_ends_are_reported() {
     };
     assert!(matches!(run(0, inside).outcome, Outcome::InvalidStart(_)));
 }
+
+/// The two-stage planner and the energy pass: valid paths, exact ends, and no more
+/// deformation energy than the path they start from.
+#[test]
+fn two_stage_and_the_energy_pass_lower_the_deformation_of_valid_paths() {
+    use beamplan::planning::{Deformation, SHORTCUT_ATTEMPTS, path_energy, shortcut};
+    use rand::SeedableRng;
+    for scene in shipped().into_iter().filter(|s| {
+        ["fig11-open", "wall-gap", "extensible-slot", "cluttered"].contains(&s.name.as_str())
+    }) {
+        let space = ConfigSpace::new(&scene);
+        let step = default_step(scene.object.length, scene.planner.resolution);
+        let deformation = Deformation::for_scene(&scene).unwrap();
+        for seed in 0..5 {
+            let mut checker = ValidityChecker::new(&scene).unwrap();
+            let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, seed)
+                .with_deformation(deformation);
+            let termination = Termination::none().time_limit(scene.planner.time_limit);
+            let plan = Algorithm::TwoStage.solve(&mut query, &termination);
+            assert_eq!(plan.outcome, Outcome::Solved, "{} seed {seed}", scene.name);
+            assert_eq!(
+                (plan.path[0], *plan.path.last().unwrap()),
+                (scene.start, scene.goal)
+            );
+            recheck(&scene, &plan.path)
+                .unwrap_or_else(|e| panic!("{} two-stage seed {seed}: {e}", scene.name));
+
+            // The pass alone, on an RRT-Connect path.
+            let mut checker = ValidityChecker::new(&scene).unwrap();
+            let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, seed);
+            let mut path = Algorithm::RrtConnect.solve(&mut query, &termination).path;
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+            shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS);
+            let lowered = deformation.lower_energy(&space, &mut checker, &path);
+            recheck(&scene, &lowered)
+                .unwrap_or_else(|e| panic!("{} energy pass seed {seed}: {e}", scene.name));
+            let (before, after) = (
+                path_energy(&space, &deformation.beam, &path, scene.planner.resolution),
+                path_energy(
+                    &space,
+                    &deformation.beam,
+                    &lowered,
+                    scene.planner.resolution,
+                ),
+            );
+            assert!(
+                after <= before * 1.02 + 1e-9,
+                "{} seed {seed}: energy {before} -> {after}",
+                scene.name
+            );
+        }
+    }
+}
+
+/// A planner that cannot solve stops at its time limit, give or take scheduling.
+#[test]
+fn planners_stop_at_their_time_limit_on_an_enclosed_goal() {
+    let walls = "[[obstacles]]\nrectangle = { center = [3.0, 0.9], half_extents = [0.8, 0.05] }\n[[obstacles]]\nrectangle = { center = [3.0, 2.1], half_extents = [0.8, 0.05] }\n[[obstacles]]\nrectangle = { center = [2.15, 1.5], half_extents = [0.05, 0.65] }\n[[obstacles]]\nrectangle = { center = [3.85, 1.5], half_extents = [0.05, 0.65] }\n[query]";
+    let text = std::fs::read_to_string("scenes/fig11-open.toml")
+        .unwrap()
+        .replace("[query]", walls)
+        .replace(
+            "goal = [2.5, 1.6, 0.6, 0.35, 0.8]",
+            "goal = [2.5, 1.5, 0.0, 0.0, 0.0]",
+        );
+    let scene = Scene::parse(std::path::Path::new("enclosed.toml"), &text).unwrap();
+    let space = ConfigSpace::new(&scene);
+    let step = default_step(scene.object.length, scene.planner.resolution);
+    for algorithm in Algorithm::ALL {
+        let mut checker = ValidityChecker::new(&scene).unwrap();
+        let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, 1);
+        let started = std::time::Instant::now();
+        let plan = algorithm.solve(&mut query, &Termination::none().time_limit(0.2));
+        let elapsed = started.elapsed().as_secs_f64();
+        assert_eq!(plan.outcome, Outcome::TimedOut, "{}", algorithm.name());
+        assert!(
+            elapsed < 0.2 + 0.25,
+            "{} took {elapsed} s for a 0.2 s limit",
+            algorithm.name()
+        );
+        assert!(plan.stats.iterations > 0 && plan.stats.graph_size > 1);
+    }
+}

@@ -20,6 +20,8 @@ pub enum CliError {
     Scene(#[from] crate::scene::SceneError),
     #[error("cannot write the output: {0}")]
     Output(#[from] std::io::Error),
+    #[error("{0} {1}")]
+    Flag(&'static str, crate::scene::Problem),
     #[error("cannot write {0}: {1}; any earlier file there is untouched")]
     Write(std::path::PathBuf, std::io::Error),
 }

@@ -9,30 +9,32 @@ use serde::Serialize;
 use super::{CliError, EXIT_BAD_INPUT};
 use crate::beam::BeamModel;
 use crate::planning::{
-    Algorithm, Outcome, Query, Termination, default_step, path_energy, path_length, shortcut,
+    Algorithm, Deformation, Outcome, Query, SHORTCUT_ATTEMPTS, Termination, default_step,
+    path_energy, path_length, shortcut,
 };
-use crate::scene::{Problem, Scene, SceneError};
+use crate::scene::{Problem, Scene};
 use crate::validity::ValidityChecker;
-
-/// Shortcut attempts after planning.
-const SHORTCUT_ATTEMPTS: usize = 200;
 
 #[derive(Debug, Args)]
 pub struct PlanArgs {
     /// The scene file (TOML, see shared/spec/SCENES.md).
     scene: PathBuf,
-    /// prm, rrt, rrt-connect (default) or rrt-star; overrides the scene's [planner].
+    /// prm, rrt, rrt-connect (default), rrt-star or two-stage; overrides the scene's [planner].
     #[arg(long)]
     planner: Option<String>,
     /// Random seed; overrides the scene's.
     #[arg(long)]
     seed: Option<u64>,
     /// Seconds; overrides the scene's.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     time_limit: Option<f64>,
     /// Write the path file (JSON) here.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// After shortcutting, re-choose delta and phi along the path for lower curvature
+    /// energy (what the two-stage planner does; never adds a collision).
+    #[arg(long)]
+    lower_energy: bool,
 }
 
 #[derive(Serialize)]
@@ -64,34 +66,37 @@ struct PathFile {
 
 pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
     let scene = Scene::load(&args.scene)?;
-    let bad = |key: &str, problem| SceneError::Invalid {
-        path: args.scene.clone(),
-        line: 0,
-        column: 0,
-        key: key.to_string(),
-        problem,
-    };
     let name = args
         .planner
         .clone()
         .unwrap_or_else(|| scene.planner.algorithm.clone());
     let algorithm = Algorithm::from_name(&name)
-        .ok_or_else(|| bad("--planner", Problem::UnknownPlanner(name.clone())))?;
+        .ok_or_else(|| CliError::Flag("--planner", Problem::UnknownPlanner(name.clone())))?;
     let seed = args.seed.unwrap_or(scene.planner.seed);
     let time_limit = args.time_limit.unwrap_or(scene.planner.time_limit);
     if !(time_limit.is_finite() && time_limit > 0.0) {
-        return Err(bad("--time-limit", Problem::NotPositive(time_limit)).into());
+        return Err(CliError::Flag(
+            "--time-limit",
+            Problem::NotPositive(time_limit),
+        ));
     }
 
     let mut checker = ValidityChecker::new(&scene)?;
     let space = crate::space::ConfigSpace::new(&scene);
     let step = default_step(scene.object.length, scene.planner.resolution);
-    let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, seed);
+    let deformation = Deformation::for_scene(&scene)?;
+    let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, seed)
+        .with_deformation(deformation);
     let plan = algorithm.solve(&mut query, &Termination::none().time_limit(time_limit));
     let raw = plan.path.clone();
     let mut path = plan.path.clone();
-    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_5407);
-    shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS);
+    if algorithm != Algorithm::TwoStage {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_5407);
+        shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS);
+        if args.lower_energy {
+            path = deformation.lower_energy(&space, &mut checker, &path);
+        }
+    }
 
     let beam = scene.object.beam()?;
     let solved = plan.outcome == Outcome::Solved;

@@ -5,6 +5,7 @@
 //! and an [`Outcome`]. The planners are generic over the first two, so the hot path is
 //! monomorphised. Every decision depends only on the seed; wall time only stops a run.
 
+mod deformation;
 mod nearest;
 mod path;
 mod prm;
@@ -16,11 +17,13 @@ use std::time::{Duration, Instant};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
+pub use deformation::lower_energy;
 pub use nearest::NearestTree;
 pub use path::{path_energy, path_length, shortcut};
 pub use prm::Prm;
 
-use crate::scene::Config;
+use crate::beam::Beam;
+use crate::scene::{Config, Interval, Scene};
 use crate::space::ConfigSpace;
 use crate::validity::{CheckCounts, Invalidity, MotionOutcome, ValidityChecker};
 
@@ -145,6 +148,47 @@ pub struct Plan {
     pub stats: Stats,
 }
 
+/// What choosing deformations along a trajectory needs (the two-stage planner and the
+/// energy pass): the object's shapes, the delta and phi ranges, and the step spacing.
+#[derive(Debug, Clone, Copy)]
+pub struct Deformation {
+    pub beam: Beam,
+    pub delta: Interval,
+    pub phi: Interval,
+    /// Largest configuration distance between two trajectory steps.
+    pub spacing: f64,
+}
+
+impl Deformation {
+    /// # Errors
+    /// When the scene's object cannot form shapes (a loaded scene always can).
+    pub fn for_scene(scene: &Scene) -> Result<Deformation, crate::beam::ShapeError> {
+        Ok(Deformation {
+            beam: scene.object.beam()?,
+            delta: scene.object.delta,
+            phi: scene.object.phi,
+            spacing: default_step(scene.object.length, scene.planner.resolution) / 2.0,
+        })
+    }
+
+    /// [`lower_energy`] on `path`.
+    pub fn lower_energy(
+        &self,
+        space: &impl StateSpace,
+        validity: &mut impl Validity,
+        path: &[Config],
+    ) -> Vec<Config> {
+        lower_energy(
+            space,
+            validity,
+            &self.beam,
+            path,
+            (self.delta, self.phi),
+            self.spacing,
+        )
+    }
+}
+
 /// One planning query: the space, the checker, the ends, the step and the random stream.
 pub struct Query<'a, S, V> {
     pub space: &'a S,
@@ -154,6 +198,8 @@ pub struct Query<'a, S, V> {
     /// Largest configuration distance one extension covers.
     pub step: f64,
     pub rng: ChaCha8Rng,
+    /// For the two-stage planner; without it, two-stage is RRT-Connect alone.
+    pub deformation: Option<Deformation>,
 }
 
 impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
@@ -172,7 +218,13 @@ impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
             goal,
             step,
             rng: ChaCha8Rng::seed_from_u64(seed),
+            deformation: None,
         }
+    }
+
+    pub fn with_deformation(mut self, deformation: Deformation) -> Self {
+        self.deformation = Some(deformation);
+        self
     }
 
     /// `Err` with the outcome when the start or goal is invalid.
@@ -204,14 +256,18 @@ pub enum Algorithm {
     Rrt,
     RrtConnect,
     RrtStar,
+    /// The paper's global planning idea: the clamped end's trajectory first (by
+    /// RRT-Connect), then the deformation along it chosen for low curvature energy.
+    TwoStage,
 }
 
 impl Algorithm {
-    pub const ALL: [Algorithm; 4] = [
+    pub const ALL: [Algorithm; 5] = [
         Algorithm::Prm,
         Algorithm::Rrt,
         Algorithm::RrtConnect,
         Algorithm::RrtStar,
+        Algorithm::TwoStage,
     ];
 
     pub fn name(self) -> &'static str {
@@ -220,6 +276,7 @@ impl Algorithm {
             Algorithm::Rrt => "rrt",
             Algorithm::RrtConnect => "rrt-connect",
             Algorithm::RrtStar => "rrt-star",
+            Algorithm::TwoStage => "two-stage",
         }
     }
 
@@ -246,6 +303,19 @@ impl Algorithm {
                 Algorithm::Rrt => rrt::solve(query, termination, false),
                 Algorithm::RrtConnect => rrt::solve(query, termination, true),
                 Algorithm::RrtStar => rrt_star::solve(query, termination),
+                Algorithm::TwoStage => {
+                    let mut plan = rrt::solve(query, termination, true);
+                    if let (Outcome::Solved, Some(d)) = (&plan.outcome, query.deformation) {
+                        shortcut(
+                            query.validity,
+                            &mut plan.path,
+                            &mut query.rng,
+                            SHORTCUT_ATTEMPTS,
+                        );
+                        plan.path = d.lower_energy(query.space, query.validity, &plan.path);
+                    }
+                    plan
+                }
             },
         };
         let after = query.validity.counts();
@@ -255,6 +325,9 @@ impl Algorithm {
         plan
     }
 }
+
+/// Shortcut attempts the two-stage planner (and `beamplan plan`) make.
+pub const SHORTCUT_ATTEMPTS: usize = 200;
 
 /// The extension step for a scene: a third of the object's length, at least 10 resolutions.
 pub fn default_step(length: f64, resolution: f64) -> f64 {

@@ -1,0 +1,122 @@
+//! Choosing the deformation along a clamped-end trajectory (the paper's Section 5.2):
+//! dynamic programming over a (delta, phi) lattice at each step of the trajectory, for
+//! the least curvature energy along the way, with every state and motion valid.
+
+use super::{StateSpace, Validity};
+use crate::beam::Beam;
+use crate::scene::{Config, Interval};
+
+/// Lattice values per axis of (delta, phi).
+const LATTICE: usize = 7;
+
+/// One candidate deformation at a step: the configuration and its curvature energy.
+#[derive(Clone, Copy)]
+struct Candidate {
+    q: Config,
+    energy: f64,
+}
+
+/// Re-chooses `delta` and `phi` along the clamped-end trajectory of `path` (resampled at
+/// most `spacing` apart) to lower the curvature energy integrated over the motion, keeping
+/// the clamped end's motion, the start and the goal. Each step may keep the path's own
+/// deformation or move to a lattice value next to the previous one; only valid states
+/// and motions are used, and the path's own deformations are always a valid choice, so the
+/// result is never worse than the input (by this energy) and never collides.
+pub fn lower_energy(
+    space: &impl StateSpace,
+    validity: &mut impl Validity,
+    beam: &Beam,
+    path: &[Config],
+    ranges: (Interval, Interval),
+    spacing: f64,
+) -> Vec<Config> {
+    if path.len() < 2 {
+        return path.to_vec();
+    }
+    let steps = resample(space, path, spacing);
+    let energy = |q: &Config| {
+        beam.shape(q.delta, q.phi)
+            .map_or(f64::INFINITY, |s| s.curvature_energy())
+    };
+    let (delta, phi) = ranges;
+    let lattice = |i: usize, r: Interval| r.min + r.width() * i as f64 / (LATTICE - 1) as f64;
+    let (cell_delta, cell_phi) = (
+        delta.width() / (LATTICE - 1) as f64,
+        phi.width() / (LATTICE - 1) as f64,
+    );
+
+    let last = steps.len() - 1;
+    let mut layers: Vec<Vec<Candidate>> = Vec::with_capacity(steps.len());
+    for (k, own) in steps.iter().enumerate() {
+        let mut layer = vec![Candidate {
+            q: *own,
+            energy: energy(own),
+        }];
+        if k != 0 && k != last {
+            for i in 0..LATTICE {
+                for j in 0..LATTICE {
+                    let q = Config {
+                        delta: lattice(i, delta),
+                        phi: lattice(j, phi),
+                        ..*own
+                    };
+                    if validity.check_state(&q).is_ok() {
+                        layer.push(Candidate {
+                            q,
+                            energy: energy(&q),
+                        });
+                    }
+                }
+            }
+        }
+        layers.push(layer);
+    }
+
+    // best[k][c]: least energy to reach candidate c of step k; from[k][c]: its predecessor.
+    let mut best = vec![vec![f64::INFINITY; 0]; steps.len()];
+    let mut from = vec![vec![usize::MAX; 0]; steps.len()];
+    best[0] = vec![0.0];
+    from[0] = vec![0];
+    for k in 1..steps.len() {
+        best[k] = vec![f64::INFINITY; layers[k].len()];
+        from[k] = vec![usize::MAX; layers[k].len()];
+        for (b, cb) in layers[k].iter().enumerate() {
+            for (a, ca) in layers[k - 1].iter().enumerate() {
+                if !best[k - 1][a].is_finite() {
+                    continue;
+                }
+                let own_pair = a == 0 && b == 0;
+                let close = (ca.q.delta - cb.q.delta).abs() <= 1.5 * cell_delta
+                    && (ca.q.phi - cb.q.phi).abs() <= 1.5 * cell_phi;
+                if !own_pair && !close {
+                    continue;
+                }
+                let cost =
+                    best[k - 1][a] + 0.5 * (ca.energy + cb.energy) * space.distance(&ca.q, &cb.q);
+                if cost < best[k][b] && (own_pair || validity.check_motion(&ca.q, &cb.q).valid) {
+                    best[k][b] = cost;
+                    from[k][b] = a;
+                }
+            }
+        }
+    }
+    // The goal layer holds only the goal; walk back.
+    let mut chosen = vec![steps[last]];
+    let mut c = 0;
+    for k in (1..steps.len()).rev() {
+        c = from[k][c];
+        chosen.push(layers[k - 1][c].q);
+    }
+    chosen.reverse();
+    chosen
+}
+
+/// The path with every motion split into pieces at most `spacing` long.
+fn resample(space: &impl StateSpace, path: &[Config], spacing: f64) -> Vec<Config> {
+    let mut out = vec![path[0]];
+    for w in path.windows(2) {
+        let n = (space.distance(&w[0], &w[1]) / spacing).ceil().max(1.0) as usize;
+        out.extend((1..=n).map(|i| space.interpolate(&w[0], &w[1], i as f64 / n as f64)));
+    }
+    out
+}
