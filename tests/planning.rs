@@ -76,23 +76,40 @@ fn rrt_connect_solves_every_shipped_scene() {
     }
 }
 
-/// The slower planners on the scenes they solve within the scenes' limits here; the
-/// others (corridor-half-turn, nonconvex-trap) are measured by the benchmark, not asserted.
-#[test]
-fn rrt_rrt_star_and_prm_solve_the_open_and_gap_scenes() {
-    for scene in shipped().into_iter().filter(|s| {
-        ["fig11-open", "wall-gap", "extensible-slot", "rotated-posts"].contains(&s.name.as_str())
-    }) {
-        for algorithm in [Algorithm::Rrt, Algorithm::RrtStar, Algorithm::Prm] {
-            let solved = solved_count(&scene, algorithm);
-            assert!(
-                solved >= 9,
-                "{}: {} solved {solved} of 10",
-                scene.name,
-                algorithm.name()
-            );
-        }
+/// Asserts >= 9 of 10 seeds for `algorithm` on every shipped scene but `skipped`.
+fn assert_solves(algorithm: Algorithm, skipped: &[&str]) {
+    for scene in shipped()
+        .into_iter()
+        .filter(|s| !skipped.contains(&s.name.as_str()))
+    {
+        let solved = solved_count(&scene, algorithm);
+        assert!(
+            solved >= 9,
+            "{}: {} solved {solved} of 10 within {} s",
+            scene.name,
+            algorithm.name(),
+            scene.planner.time_limit
+        );
     }
+}
+
+#[test]
+fn prm_solves_every_shipped_scene() {
+    assert_solves(Algorithm::Prm, &[]);
+}
+
+/// Plain RRT reaches only 70 % on strong-bend (14 of 20 seeds within 10 s): its goal
+/// pocket wants the goal tree RRT-Connect grows. Not asserted there.
+#[test]
+fn rrt_solves_the_shipped_scenes_but_strong_bend() {
+    assert_solves(Algorithm::Rrt, &["strong-bend"]);
+}
+
+/// RRT* (to its first solution) reaches 70 % on corridor-half-turn and strong-bend within
+/// the 10 s limit: each iteration checks many motions. Not asserted there.
+#[test]
+fn rrt_star_solves_the_shipped_scenes_but_two() {
+    assert_solves(Algorithm::RrtStar, &["corridor-half-turn", "strong-bend"]);
 }
 
 #[test]

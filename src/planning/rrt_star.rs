@@ -42,11 +42,21 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
         // radius to tune against the space's volume.
         let k = (2.0 * std::f64::consts::E * (nodes.len() as f64 + 1.0).ln()).ceil() as usize;
         let neighbours = nearest.k_nearest(query.space, &to, k);
-        let (mut parent, mut cost) = (near, costs[near] + query.space.distance(&nodes[near], &to));
-        for &m in &neighbours {
-            let c = costs[m] + query.space.distance(&nodes[m], &to);
-            if m != near && c < cost && query.validity.check_motion(&nodes[m], &to).valid {
+        // Choose the parent: candidates by cost, the first with a valid motion (the nearest
+        // node's motion is already known valid, so the search stops there at the latest).
+        let mut candidates: Vec<(f64, usize)> = neighbours
+            .iter()
+            .map(|&m| (costs[m] + query.space.distance(&nodes[m], &to), m))
+            .filter(|&(_, m)| m != near)
+            .collect();
+        let near_cost = costs[near] + query.space.distance(&nodes[near], &to);
+        candidates.retain(|&(c, _)| c < near_cost);
+        candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let (mut parent, mut cost) = (near, near_cost);
+        for (c, m) in candidates {
+            if query.validity.check_motion(&nodes[m], &to).valid {
                 (parent, cost) = (m, c);
+                break;
             }
         }
         let new = nodes.len();
