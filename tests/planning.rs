@@ -224,3 +224,27 @@ fn planners_stop_at_their_time_limit_on_an_enclosed_goal() {
         assert!(plan.stats.iterations > 0 && plan.stats.graph_size > 1);
     }
 }
+
+#[test]
+fn rrt_star_objectives_parse_and_give_valid_paths() {
+    use beamplan::planning::{Deformation, Objective};
+    assert_eq!("length".parse::<Objective>(), Ok(Objective::PathLength));
+    assert_eq!("deformation".parse::<Objective>(), Ok(Objective::Deformation));
+    assert_eq!("weighted:0.25".parse::<Objective>(), Ok(Objective::Weighted(0.25)));
+    for bad in ["weighted:1.5", "weighted:x", "energy", ""] {
+        assert!(bad.parse::<Objective>().is_err(), "{bad}");
+    }
+    let scene = shipped().into_iter().find(|s| s.name == "wall-gap").unwrap();
+    let space = ConfigSpace::new(&scene);
+    let step = default_step(scene.object.length, scene.planner.resolution);
+    for objective in [Objective::PathLength, Objective::Deformation, Objective::Weighted(0.5)] {
+        let mut checker = ValidityChecker::new(&scene).unwrap();
+        let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, 2)
+            .with_deformation(Deformation::for_scene(&scene).unwrap())
+            .with_objective(objective);
+        let plan = Algorithm::RrtStar.solve(&mut query, &Termination::none().iterations(3000));
+        assert_eq!(plan.outcome, Outcome::Solved, "{objective:?}");
+        assert_eq!((plan.path[0], *plan.path.last().unwrap()), (scene.start, scene.goal));
+        recheck(&scene, &plan.path).unwrap();
+    }
+}

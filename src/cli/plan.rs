@@ -9,8 +9,8 @@ use serde::Serialize;
 use super::{CliError, EXIT_BAD_INPUT};
 use crate::beam::BeamModel;
 use crate::planning::{
-    Algorithm, Deformation, Outcome, Query, SHORTCUT_ATTEMPTS, Termination, default_step,
-    path_energy, path_length, shortcut,
+    Algorithm, Deformation, Objective, Outcome, Query, SHORTCUT_ATTEMPTS, Termination,
+    default_step, path_energy, path_length, shortcut,
 };
 use crate::scene::{Problem, Scene};
 use crate::validity::ValidityChecker;
@@ -31,6 +31,10 @@ pub struct PlanArgs {
     /// Write the path file (JSON) here.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// What rrt-star minimises: length (configuration path length), deformation (curvature
+    /// energy along the path) or weighted:W (W * length + (1 - W) * deformation).
+    #[arg(long, default_value = "length")]
+    objective: Objective,
     /// After shortcutting, re-choose delta and phi along the path for lower curvature
     /// energy (what the two-stage planner does; never adds a collision).
     #[arg(long)]
@@ -86,11 +90,15 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
     let step = default_step(scene.object.length, scene.planner.resolution);
     let deformation = Deformation::for_scene(&scene)?;
     let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, seed)
-        .with_deformation(deformation);
+        .with_deformation(deformation)
+        .with_objective(args.objective);
     let plan = algorithm.solve(&mut query, &Termination::none().time_limit(time_limit));
     let raw = plan.path.clone();
     let mut path = plan.path.clone();
-    if algorithm != Algorithm::TwoStage {
+    // Shortcutting shortens; it would undo what two-stage or an energy objective achieved.
+    let energy_objective =
+        algorithm == Algorithm::RrtStar && args.objective != Objective::PathLength;
+    if algorithm != Algorithm::TwoStage && !energy_objective {
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_5407);
         shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS);
         if args.lower_energy {

@@ -189,6 +189,42 @@ impl Deformation {
     }
 }
 
+/// What RRT* minimises.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Objective {
+    /// The configuration distance travelled.
+    #[default]
+    PathLength,
+    /// The curvature energy integrated over the configuration distance (needs the query's
+    /// [`Deformation`]; without it, path length).
+    Deformation,
+    /// `w * length + (1 - w) * deformation`, `w` in `[0, 1]`.
+    Weighted(f64),
+}
+
+/// The error for an objective that is not `length`, `deformation` or `weighted:W`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "unknown objective '{0}': use \"length\", \"deformation\" or \"weighted:W\" with W in [0, 1] (the weight of length)"
+)]
+pub struct UnknownObjective(pub String);
+
+impl std::str::FromStr for Objective {
+    type Err = UnknownObjective;
+    fn from_str(s: &str) -> Result<Objective, UnknownObjective> {
+        match s {
+            "length" => Ok(Objective::PathLength),
+            "deformation" => Ok(Objective::Deformation),
+            _ => s
+                .strip_prefix("weighted:")
+                .and_then(|w| w.parse::<f64>().ok())
+                .filter(|w| (0.0..=1.0).contains(w))
+                .map(Objective::Weighted)
+                .ok_or_else(|| UnknownObjective(s.to_string())),
+        }
+    }
+}
+
 /// One planning query: the space, the checker, the ends, the step and the random stream.
 pub struct Query<'a, S, V> {
     pub space: &'a S,
@@ -198,8 +234,10 @@ pub struct Query<'a, S, V> {
     /// Largest configuration distance one extension covers.
     pub step: f64,
     pub rng: ChaCha8Rng,
-    /// For the two-stage planner; without it, two-stage is RRT-Connect alone.
+    /// For the two-stage planner and RRT*'s energy objectives; without it, two-stage is
+    /// RRT-Connect alone.
     pub deformation: Option<Deformation>,
+    pub objective: Objective,
 }
 
 impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
@@ -219,7 +257,13 @@ impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
             step,
             rng: ChaCha8Rng::seed_from_u64(seed),
             deformation: None,
+            objective: Objective::PathLength,
         }
+    }
+
+    pub fn with_objective(mut self, objective: Objective) -> Self {
+        self.objective = objective;
+        self
     }
 
     pub fn with_deformation(mut self, deformation: Deformation) -> Self {
