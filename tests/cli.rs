@@ -1,5 +1,7 @@
 //! The command line as a user runs it.
 
+mod common;
+
 use std::process::Command;
 
 fn beamplan(args: &[&str]) -> (i32, String, String) {
@@ -159,14 +161,7 @@ fn plan_times_out_with_1_on_an_enclosed_goal_and_2_on_bad_input() {
     let dir = std::env::temp_dir().join(format!("beamplan-enclosed-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     // The goal sits in a closed box of four walls.
-    let walls = "[[obstacles]]\nrectangle = { center = [3.0, 0.9], half_extents = [0.8, 0.05] }\n[[obstacles]]\nrectangle = { center = [3.0, 2.1], half_extents = [0.8, 0.05] }\n[[obstacles]]\nrectangle = { center = [2.15, 1.5], half_extents = [0.05, 0.65] }\n[[obstacles]]\nrectangle = { center = [3.85, 1.5], half_extents = [0.05, 0.65] }\n[query]";
-    let text = std::fs::read_to_string("scenes/fig11-open.toml")
-        .unwrap()
-        .replace("[query]", walls)
-        .replace(
-            "goal = [2.5, 1.6, 0.6, 0.35, 0.8]",
-            "goal = [2.5, 1.5, 0.0, 0.0, 0.0]",
-        );
+    let text = common::scenes::enclosed_goal_text();
     let enclosed = dir.join("enclosed.toml");
     std::fs::write(&enclosed, text).unwrap();
     let (code, out, _) = beamplan(&["plan", enclosed.to_str().unwrap(), "--time-limit", "0.5"]);

@@ -198,14 +198,7 @@ fn two_stage_and_the_energy_pass_lower_the_deformation_of_valid_paths() {
 /// A planner that cannot solve stops at its time limit, give or take scheduling.
 #[test]
 fn planners_stop_at_their_time_limit_on_an_enclosed_goal() {
-    let walls = "[[obstacles]]\nrectangle = { center = [3.0, 0.9], half_extents = [0.8, 0.05] }\n[[obstacles]]\nrectangle = { center = [3.0, 2.1], half_extents = [0.8, 0.05] }\n[[obstacles]]\nrectangle = { center = [2.15, 1.5], half_extents = [0.05, 0.65] }\n[[obstacles]]\nrectangle = { center = [3.85, 1.5], half_extents = [0.05, 0.65] }\n[query]";
-    let text = std::fs::read_to_string("scenes/fig11-open.toml")
-        .unwrap()
-        .replace("[query]", walls)
-        .replace(
-            "goal = [2.5, 1.6, 0.6, 0.35, 0.8]",
-            "goal = [2.5, 1.5, 0.0, 0.0, 0.0]",
-        );
+    let text = common::scenes::enclosed_goal_text();
     let scene = Scene::parse(std::path::Path::new("enclosed.toml"), &text).unwrap();
     let space = ConfigSpace::new(&scene);
     let step = default_step(scene.object.length, scene.planner.resolution);
@@ -229,22 +222,38 @@ fn planners_stop_at_their_time_limit_on_an_enclosed_goal() {
 fn rrt_star_objectives_parse_and_give_valid_paths() {
     use beamplan::planning::{Deformation, Objective};
     assert_eq!("length".parse::<Objective>(), Ok(Objective::PathLength));
-    assert_eq!("deformation".parse::<Objective>(), Ok(Objective::Deformation));
-    assert_eq!("weighted:0.25".parse::<Objective>(), Ok(Objective::Weighted(0.25)));
+    assert_eq!(
+        "deformation".parse::<Objective>(),
+        Ok(Objective::Deformation)
+    );
+    assert_eq!(
+        "weighted:0.25".parse::<Objective>(),
+        Ok(Objective::Weighted(0.25))
+    );
     for bad in ["weighted:1.5", "weighted:x", "energy", ""] {
         assert!(bad.parse::<Objective>().is_err(), "{bad}");
     }
-    let scene = shipped().into_iter().find(|s| s.name == "wall-gap").unwrap();
+    let scene = shipped()
+        .into_iter()
+        .find(|s| s.name == "wall-gap")
+        .unwrap();
     let space = ConfigSpace::new(&scene);
     let step = default_step(scene.object.length, scene.planner.resolution);
-    for objective in [Objective::PathLength, Objective::Deformation, Objective::Weighted(0.5)] {
+    for objective in [
+        Objective::PathLength,
+        Objective::Deformation,
+        Objective::Weighted(0.5),
+    ] {
         let mut checker = ValidityChecker::new(&scene).unwrap();
         let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, 2)
             .with_deformation(Deformation::for_scene(&scene).unwrap())
             .with_objective(objective);
         let plan = Algorithm::RrtStar.solve(&mut query, &Termination::none().iterations(3000));
         assert_eq!(plan.outcome, Outcome::Solved, "{objective:?}");
-        assert_eq!((plan.path[0], *plan.path.last().unwrap()), (scene.start, scene.goal));
+        assert_eq!(
+            (plan.path[0], *plan.path.last().unwrap()),
+            (scene.start, scene.goal)
+        );
         recheck(&scene, &plan.path).unwrap();
     }
 }

@@ -225,6 +225,25 @@ impl std::str::FromStr for Objective {
     }
 }
 
+impl Plan {
+    /// The plan of a search that found `path` (or, with `None`, ran out of time).
+    fn from_search(path: Option<Vec<Config>>, iterations: u64, graph_size: usize) -> Plan {
+        Plan {
+            outcome: if path.is_some() {
+                Outcome::Solved
+            } else {
+                Outcome::TimedOut
+            },
+            path: path.unwrap_or_default(),
+            stats: Stats {
+                iterations,
+                graph_size,
+                ..Stats::default()
+            },
+        }
+    }
+}
+
 /// One planning query: the space, the checker, the ends, the step and the random stream.
 pub struct Query<'a, S, V> {
     pub space: &'a S,

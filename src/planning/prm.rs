@@ -4,7 +4,7 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use super::{NearestTree, Outcome, Plan, Query, StateSpace, Stats, Termination, Validity};
+use super::{NearestTree, Plan, Query, StateSpace, Termination, Validity};
 use crate::scene::Config;
 
 /// Neighbours each new roadmap node tries to link to.
@@ -86,19 +86,7 @@ impl Prm {
                 self.insert(query, q);
             }
         }
-        Plan {
-            outcome: if path.is_some() {
-                Outcome::Solved
-            } else {
-                Outcome::TimedOut
-            },
-            path: path.unwrap_or_default(),
-            stats: Stats {
-                iterations: iteration,
-                graph_size: self.nodes.len(),
-                ..Stats::default()
-            },
-        }
+        Plan::from_search(path, iteration, self.nodes.len())
     }
 
     /// Dijkstra over the roadmap (ties broken by node index, for determinism).

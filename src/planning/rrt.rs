@@ -2,7 +2,7 @@
 
 use rand::Rng;
 
-use super::{NearestTree, Outcome, Plan, Query, StateSpace, Stats, Termination, Validity, trace};
+use super::{NearestTree, Plan, Query, StateSpace, Termination, Validity, trace};
 use crate::scene::Config;
 
 /// The share of RRT samples that are the goal.
@@ -90,19 +90,7 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
         }
     };
     let graph_size = trees[0].nodes.len() + if connect { trees[1].nodes.len() } else { 0 };
-    Plan {
-        outcome: if path.is_some() {
-            Outcome::Solved
-        } else {
-            Outcome::TimedOut
-        },
-        path: path.unwrap_or_default(),
-        stats: Stats {
-            iterations: iteration,
-            graph_size,
-            ..Stats::default()
-        },
-    }
+    Plan::from_search(path, iteration, graph_size)
 }
 
 /// Extends one tree toward a sample, then the other greedily toward the new node; the

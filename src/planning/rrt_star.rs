@@ -4,9 +4,7 @@
 
 use rand::Rng;
 
-use super::{
-    NearestTree, Objective, Outcome, Plan, Query, StateSpace, Stats, Termination, Validity, trace,
-};
+use super::{NearestTree, Objective, Plan, Query, StateSpace, Termination, Validity, trace};
 use crate::scene::Config;
 
 const GOAL_BIAS: f64 = 0.05;
@@ -159,17 +157,5 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
         }
         path
     });
-    Plan {
-        outcome: if path.is_some() {
-            Outcome::Solved
-        } else {
-            Outcome::TimedOut
-        },
-        path: path.unwrap_or_default(),
-        stats: Stats {
-            iterations: iteration,
-            graph_size: nodes.len(),
-            ..Stats::default()
-        },
-    }
+    Plan::from_search(path, iteration, nodes.len())
 }

@@ -36,3 +36,18 @@ pub fn shipped() -> Vec<Scene> {
     paths.sort();
     paths.iter().map(|p| Scene::load(p).unwrap()).collect()
 }
+
+/// fig11-open with its goal shut in a box of four walls: no solution exists.
+pub fn enclosed_goal_text() -> String {
+    let walls = "[[obstacles]]\nrectangle = { center = [3.0, 0.9], half_extents = [0.8, 0.05] }\n\
+                 [[obstacles]]\nrectangle = { center = [3.0, 2.1], half_extents = [0.8, 0.05] }\n\
+                 [[obstacles]]\nrectangle = { center = [2.15, 1.5], half_extents = [0.05, 0.65] }\n\
+                 [[obstacles]]\nrectangle = { center = [3.85, 1.5], half_extents = [0.05, 0.65] }\n[query]";
+    std::fs::read_to_string("scenes/fig11-open.toml")
+        .unwrap()
+        .replace("[query]", walls)
+        .replace(
+            "goal = [2.5, 1.6, 0.6, 0.35, 0.8]",
+            "goal = [2.5, 1.5, 0.0, 0.0, 0.0]",
+        )
+}
