@@ -186,3 +186,16 @@ fn plan_times_out_with_1_on_an_enclosed_goal_and_2_on_bad_input() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A time limit too large for a `Duration` once panicked; it now means no limit.
+#[test]
+fn huge_time_limit_does_not_panic() {
+    let (code, out, err) = beamplan(&["plan", "scenes/wall-gap.toml", "--time-limit", "1e300"]);
+    assert_eq!(code, 0, "{out}{err}");
+    let (code, _, err) = beamplan(&["plan", "scenes/wall-gap.toml", "--time-limit", "nan"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("--time-limit must be a finite number"),
+        "{err}"
+    );
+}

@@ -92,7 +92,10 @@ impl Termination {
     /// Stop `seconds` from now.
     pub fn time_limit(self, seconds: f64) -> Termination {
         Termination {
-            deadline: Some(Instant::now() + Duration::from_secs_f64(seconds.max(0.0))),
+            // A limit too far away to represent is no limit.
+            deadline: Duration::try_from_secs_f64(seconds.max(0.0))
+                .ok()
+                .and_then(|d| Instant::now().checked_add(d)),
             ..self
         }
     }
