@@ -78,7 +78,13 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
         .ok_or_else(|| CliError::Flag("--planner", Problem::UnknownPlanner(name.clone())))?;
     let seed = args.seed.unwrap_or(scene.planner.seed);
     let time_limit = args.time_limit.unwrap_or(scene.planner.time_limit);
-    if !(time_limit.is_finite() && time_limit > 0.0) {
+    if !time_limit.is_finite() {
+        return Err(CliError::Flag(
+            "--time-limit",
+            Problem::NonFinite(time_limit),
+        ));
+    }
+    if time_limit <= 0.0 {
         return Err(CliError::Flag(
             "--time-limit",
             Problem::NotPositive(time_limit),
