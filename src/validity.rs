@@ -136,9 +136,6 @@ impl<'s> ValidityChecker<'s> {
         );
         let dx = shape.span() / (self.world.len() - 1) as f64;
         let required = self.scene.object.radius + dx * dx / 8.0 * shape.max_second_derivative();
-        let curve = Aabb::from_points(self.world.iter().copied());
-        let mut margin = bounds_margin(&self.scene.workspace, &curve, required)?.min(cutoff);
-
         self.chunks.clear();
         let last = self.world.len() - 1;
         for first in (0..last).step_by(CHUNK) {
@@ -146,6 +143,10 @@ impl<'s> ValidityChecker<'s> {
             self.chunks
                 .push(Aabb::from_points(self.world[first..=end].iter().copied()));
         }
+        let curve = self.chunks[1..]
+            .iter()
+            .fold(self.chunks[0], |all, chunk| all.merged(chunk));
+        let mut margin = bounds_margin(&self.scene.workspace, &curve, required)?.min(cutoff);
         let query = curve.loosened(required + margin);
         for leaf in self.bvh.intersect_aabb(&query) {
             let obstacle = &self.scene.obstacles[leaf as usize];

@@ -7,7 +7,7 @@ use beamplan::planning::{Algorithm, Outcome, Query, Termination, default_step};
 use beamplan::scene::{Config, Scene};
 use beamplan::space::ConfigSpace;
 use beamplan::validity::ValidityChecker;
-use common::scenes::shipped;
+use common::scenes::{shipped, shipped_named};
 
 /// Every state along every motion at resolution / 10 of curve displacement is valid.
 fn recheck(scene: &Scene, path: &[Config]) -> Result<(), String> {
@@ -114,10 +114,7 @@ fn rrt_star_solves_the_shipped_scenes_but_two() {
 
 #[test]
 fn same_seed_same_path_and_invalid_ends_are_reported() {
-    let scene = shipped()
-        .into_iter()
-        .find(|s| s.name == "cluttered")
-        .unwrap();
+    let scene = shipped_named("cluttered");
     let space = ConfigSpace::new(&scene);
     let step = default_step(scene.object.length, scene.planner.resolution);
     let run = |seed: u64, start: Config| {
@@ -233,10 +230,7 @@ fn rrt_star_objectives_parse_and_give_valid_paths() {
     for bad in ["weighted:1.5", "weighted:x", "energy", ""] {
         assert!(bad.parse::<Objective>().is_err(), "{bad}");
     }
-    let scene = shipped()
-        .into_iter()
-        .find(|s| s.name == "wall-gap")
-        .unwrap();
+    let scene = shipped_named("wall-gap");
     let space = ConfigSpace::new(&scene);
     let step = default_step(scene.object.length, scene.planner.resolution);
     for objective in [
@@ -256,4 +250,38 @@ fn rrt_star_objectives_parse_and_give_valid_paths() {
         );
         recheck(&scene, &plan.path).unwrap();
     }
+}
+
+/// PRM's roadmap persists: a second query on the same scene reuses it, so it needs far
+/// fewer new samples than the first.
+#[test]
+fn prm_roadmap_serves_a_second_query() {
+    use beamplan::planning::Prm;
+    let scene = shipped_named("cluttered");
+    let space = ConfigSpace::new(&scene);
+    let step = default_step(scene.object.length, scene.planner.resolution);
+    let mut roadmap = Prm::new();
+    let termination = Termination::none().time_limit(scene.planner.time_limit);
+    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut first = Query::new(&space, &mut checker, scene.start, scene.goal, step, 1);
+    let plan = roadmap.solve(&mut first, &termination);
+    assert_eq!(plan.outcome, Outcome::Solved);
+    let size = roadmap.size();
+    // The reverse query, from a fresh random stream.
+    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut second = Query::new(&space, &mut checker, scene.goal, scene.start, step, 2);
+    let again = roadmap.solve(&mut second, &termination);
+    assert_eq!(again.outcome, Outcome::Solved);
+    assert_eq!(
+        (again.path[0], *again.path.last().unwrap()),
+        (scene.goal, scene.start)
+    );
+    recheck(&scene, &again.path).unwrap();
+    assert!(
+        again.stats.iterations * 10 < plan.stats.iterations.max(10),
+        "second query took {} iterations, the first {}",
+        again.stats.iterations,
+        plan.stats.iterations
+    );
+    assert!(roadmap.size() >= size + 2);
 }

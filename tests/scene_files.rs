@@ -82,7 +82,7 @@ fn a_valid_scene_gets_its_defaults() {
     let scene = parse(VALID).unwrap();
     assert_eq!(scene.object.samples, 64);
     assert!(!scene.object.extensible);
-    assert_eq!(scene.planner.algorithm, "rrt-connect");
+    assert_eq!(scene.planner.algorithm.name(), "rrt-connect");
     assert_eq!(scene.planner.resolution, 0.01);
     assert_eq!(scene.obstacles.len(), 1);
 }

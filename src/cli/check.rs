@@ -94,7 +94,10 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
     writeln!(
         out,
         "planner: {}, seed {}, time limit {} s, resolution {}",
-        p.algorithm, p.seed, p.time_limit, p.resolution
+        p.algorithm.name(),
+        p.seed,
+        p.time_limit,
+        p.resolution
     )?;
     Ok(())
 }

@@ -21,7 +21,7 @@ pub struct PlanArgs {
     scene: PathBuf,
     /// prm, rrt, rrt-connect (default), rrt-star or two-stage; overrides the scene's [planner].
     #[arg(long)]
-    planner: Option<String>,
+    planner: Option<Algorithm>,
     /// Random seed; overrides the scene's.
     #[arg(long)]
     seed: Option<u64>,
@@ -70,26 +70,12 @@ struct PathFile {
 
 pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
     let scene = Scene::load(&args.scene)?;
-    let name = args
-        .planner
-        .clone()
-        .unwrap_or_else(|| scene.planner.algorithm.clone());
-    let algorithm = Algorithm::from_name(&name)
-        .ok_or_else(|| CliError::Flag("--planner", Problem::UnknownPlanner(name.clone())))?;
+    let algorithm = args.planner.unwrap_or(scene.planner.algorithm);
     let seed = args.seed.unwrap_or(scene.planner.seed);
-    let time_limit = args.time_limit.unwrap_or(scene.planner.time_limit);
-    if !time_limit.is_finite() {
-        return Err(CliError::Flag(
-            "--time-limit",
-            Problem::NonFinite(time_limit),
-        ));
-    }
-    if time_limit <= 0.0 {
-        return Err(CliError::Flag(
-            "--time-limit",
-            Problem::NotPositive(time_limit),
-        ));
-    }
+    let time_limit = match args.time_limit {
+        None => scene.planner.time_limit,
+        Some(t) => Problem::positive(t).map_err(|p| CliError::Flag("--time-limit", p))?,
+    };
 
     let mut checker = ValidityChecker::new(&scene)?;
     let space = crate::space::ConfigSpace::new(&scene);
@@ -99,20 +85,21 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
         .with_deformation(deformation)
         .with_objective(args.objective);
     let plan = algorithm.solve(&mut query, &Termination::none().time_limit(time_limit));
-    let raw = plan.path.clone();
     let mut path = plan.path.clone();
-    // Shortcutting shortens; it would undo what two-stage or an energy objective achieved.
-    let energy_objective =
-        algorithm == Algorithm::RrtStar && args.objective != Objective::PathLength;
-    if algorithm != Algorithm::TwoStage && !energy_objective {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_5407);
-        shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS);
+    // Two-stage shortcuts and lowers the energy itself. Shortcutting only shortens, so it
+    // would undo an energy objective's work.
+    if algorithm != Algorithm::TwoStage {
+        let energy_objective =
+            algorithm == Algorithm::RrtStar && args.objective != Objective::PathLength;
+        if !energy_objective {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_5407);
+            shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS);
+        }
         if args.lower_energy {
             path = deformation.lower_energy(&space, &mut checker, &path);
         }
     }
 
-    let beam = scene.object.beam()?;
     let solved = plan.outcome == Outcome::Solved;
     let report = PathFile {
         scene: scene.name.clone(),
@@ -132,8 +119,8 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
         motions_checked: plan.stats.motions_checked,
         graph_size: plan.stats.graph_size,
         path_length: path_length(&space, &path),
-        energy: path_energy(&space, &beam, &path, scene.planner.resolution),
-        raw_waypoints: raw.iter().map(|q| q.to_array()).collect(),
+        energy: path_energy(&space, &deformation.beam, &path, scene.planner.resolution),
+        raw_waypoints: plan.path.iter().map(|q| q.to_array()).collect(),
     };
     if let Some(file) = &args.json {
         let mut text = serde_json::to_vec_pretty(&report).map_err(std::io::Error::from)?;
@@ -169,19 +156,15 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
             );
             Ok(ExitCode::from(1))
         }
-        Outcome::InvalidStart(why) => {
+        Outcome::InvalidStart(why) | Outcome::InvalidGoal(why) => {
+            let (end, q) = match &plan.outcome {
+                Outcome::InvalidStart(_) => ("start", scene.start),
+                _ => ("goal", scene.goal),
+            };
             eprintln!(
-                "error: {}: the start {:?} is invalid: {why}",
+                "error: {}: the {end} {:?} is invalid: {why}",
                 args.scene.display(),
-                scene.start.to_array()
-            );
-            Ok(ExitCode::from(EXIT_BAD_INPUT))
-        }
-        Outcome::InvalidGoal(why) => {
-            eprintln!(
-                "error: {}: the goal {:?} is invalid: {why}",
-                args.scene.display(),
-                scene.goal.to_array()
+                q.to_array()
             );
             Ok(ExitCode::from(EXIT_BAD_INPUT))
         }

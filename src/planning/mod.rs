@@ -350,6 +350,11 @@ impl Algorithm {
         Algorithm::ALL.into_iter().find(|a| a.name() == name)
     }
 
+    /// `"prm, rrt, ..."`: the names, for messages.
+    pub fn names() -> String {
+        Algorithm::ALL.map(Algorithm::name).join(", ")
+    }
+
     /// Runs the planner on the query.
     pub fn solve<S: StateSpace, V: Validity>(
         self,
@@ -389,6 +394,13 @@ impl Algorithm {
         plan.stats.motions_checked = after.motions - before.motions;
         plan.stats.time_s = started.elapsed().as_secs_f64();
         plan
+    }
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = crate::scene::Problem;
+    fn from_str(s: &str) -> Result<Algorithm, Self::Err> {
+        Algorithm::from_name(s).ok_or_else(|| crate::scene::Problem::UnknownPlanner(s.to_string()))
     }
 }
 

@@ -66,10 +66,11 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
     termination: &Termination,
     connect: bool,
 ) -> Plan {
-    let mut trees = [
-        Tree::new(query.space, query.start),
-        Tree::new(query.space, query.goal),
-    ];
+    // RRT grows one tree from the start; RRT-Connect a second from the goal.
+    let mut trees = vec![Tree::new(query.space, query.start)];
+    if connect {
+        trees.push(Tree::new(query.space, query.goal));
+    }
     // RRT-Connect alternates which tree extends toward the sample.
     let mut grow = 0;
     let mut iteration = 0;
@@ -89,7 +90,7 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
             break path;
         }
     };
-    let graph_size = trees[0].nodes.len() + if connect { trees[1].nodes.len() } else { 0 };
+    let graph_size = trees.iter().map(|t| t.nodes.len()).sum();
     Plan::from_search(path, iteration, graph_size)
 }
 
@@ -97,12 +98,16 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
 /// path when they meet.
 fn connect_step<S: StateSpace, V: Validity>(
     query: &mut Query<S, V>,
-    trees: &mut [Tree; 2],
+    trees: &mut [Tree],
     grow: usize,
 ) -> Option<Vec<Config>> {
     let target = query.space.sample(&mut query.rng);
-    let [t0, t1] = trees;
-    let (a, b) = if grow == 0 { (t0, t1) } else { (t1, t0) };
+    let (first, second) = trees.split_at_mut(1);
+    let (a, b) = if grow == 0 {
+        (&mut first[0], &mut second[0])
+    } else {
+        (&mut second[0], &mut first[0])
+    };
     let (Extension::Advanced(new) | Extension::Reached(new)) = extend(query, a, &target) else {
         return None;
     };

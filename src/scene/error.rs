@@ -44,8 +44,24 @@ pub enum Problem {
     ElasticaUnavailable,
     #[error("unknown model \"{0}\": use \"koh-liu\" or \"cubic\"")]
     UnknownModel(String),
-    #[error("unknown planner \"{0}\": use one of {list}", list = crate::scene::PLANNERS.join(", "))]
+    #[error("unknown planner \"{0}\": use one of {list}", list = crate::planning::Algorithm::names())]
     UnknownPlanner(String),
+}
+
+impl Problem {
+    /// `value` itself when it is finite and greater than 0.
+    ///
+    /// # Errors
+    /// [`Problem::NonFinite`] or [`Problem::NotPositive`].
+    pub fn positive(value: f64) -> Result<f64, Problem> {
+        if !value.is_finite() {
+            Err(Problem::NonFinite(value))
+        } else if value <= 0.0 {
+            Err(Problem::NotPositive(value))
+        } else {
+            Ok(value)
+        }
+    }
 }
 
 /// A scene file that cannot be used, with where and why.

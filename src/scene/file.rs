@@ -10,7 +10,7 @@ use toml::Spanned;
 
 use super::error::{Problem, SceneError};
 use super::obstacle::{Obstacle, ObstacleKind};
-use super::{Config, Interval, ObjectSpec, PLANNERS, PlannerSettings, Scene, Workspace};
+use super::{Config, Interval, ObjectSpec, PlannerSettings, Scene, Workspace};
 use crate::beam::{Beam, BeamModel, Point};
 
 #[derive(Deserialize)]
@@ -112,12 +112,7 @@ impl Source<'_> {
     }
 
     fn positive(&self, value: &Spanned<f64>, key: &str) -> Result<f64, SceneError> {
-        let v = *value.get_ref();
-        self.finite(&value.span(), key, &[v])?;
-        if v <= 0.0 {
-            return Err(self.error(value.span(), key, Problem::NotPositive(v)));
-        }
-        Ok(v)
+        Problem::positive(*value.get_ref()).map_err(|p| self.error(value.span(), key, p))
     }
 
     fn interval(&self, value: &Spanned<[f64; 2]>, key: &str) -> Result<Interval, SceneError> {
@@ -327,15 +322,10 @@ fn planner(
     let mut settings = PlannerSettings::defaults_for(object);
     let Some(p) = p else { return Ok(settings) };
     if let Some(a) = &p.algorithm {
-        let name = a.get_ref();
-        if !PLANNERS.contains(&name.as_str()) {
-            return Err(src.error(
-                a.span(),
-                "planner.algorithm",
-                Problem::UnknownPlanner(name.clone()),
-            ));
-        }
-        settings.algorithm = name.clone();
+        settings.algorithm = a
+            .get_ref()
+            .parse()
+            .map_err(|problem| src.error(a.span(), "planner.algorithm", problem))?;
     }
     if let Some(seed) = p.seed {
         settings.seed = seed;

@@ -11,9 +11,7 @@ pub use error::{Problem, SceneError};
 pub use obstacle::{Obstacle, ObstacleKind};
 
 use crate::beam::{Beam, BeamModel, Point, ShapeError};
-
-/// The planner names a scene may ask for.
-pub const PLANNERS: [&str; 5] = ["prm", "rrt", "rrt-connect", "rrt-star", "two-stage"];
+use crate::planning::Algorithm;
 
 /// A configuration `q = [x0, y0, theta0, delta, phi]`: the clamped end's position and
 /// tangent direction in the world, and the free end's deflection and tangent angle in the
@@ -94,7 +92,7 @@ impl ObjectSpec {
 /// The scene's `[planner]` table with its defaults filled in.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannerSettings {
-    pub algorithm: String,
+    pub algorithm: Algorithm,
     pub seed: u64,
     /// Seconds.
     pub time_limit: f64,
@@ -103,13 +101,13 @@ pub struct PlannerSettings {
 }
 
 impl PlannerSettings {
-    pub const DEFAULT_ALGORITHM: &'static str = "rrt-connect";
+    pub const DEFAULT_ALGORITHM: Algorithm = Algorithm::RrtConnect;
     pub const DEFAULT_TIME_LIMIT: f64 = 10.0;
 
     /// Defaults: rrt-connect, seed 0, 10 s, and a resolution of 1 % of the object's length.
     pub fn defaults_for(object: &ObjectSpec) -> PlannerSettings {
         PlannerSettings {
-            algorithm: Self::DEFAULT_ALGORITHM.to_string(),
+            algorithm: Self::DEFAULT_ALGORITHM,
             seed: 0,
             time_limit: Self::DEFAULT_TIME_LIMIT,
             resolution: 0.01 * object.length,

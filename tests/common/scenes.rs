@@ -37,6 +37,14 @@ pub fn shipped() -> Vec<Scene> {
     paths.iter().map(|p| Scene::load(p).unwrap()).collect()
 }
 
+/// The shipped scene called `name`.
+pub fn shipped_named(name: &str) -> Scene {
+    shipped()
+        .into_iter()
+        .find(|s| s.name == name)
+        .unwrap_or_else(|| panic!("no shipped scene {name}"))
+}
+
 /// fig11-open with its goal shut in a box of four walls: no solution exists.
 pub fn enclosed_goal_text() -> String {
     let walls = "[[obstacles]]\nrectangle = { center = [3.0, 0.9], half_extents = [0.8, 0.05] }\n\
