@@ -11,7 +11,7 @@
 use std::path::PathBuf;
 
 use beamplan::beam::{Beam, BeamModel, Spacing};
-use beamplan::recording::FileRecording;
+use beamplan::recording::Recording;
 
 const LOADS: [f64; 4] = [0.05, 0.1, 0.15, 0.2];
 const SAMPLES: usize = 201;
@@ -25,7 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::args_os()
         .nth(1)
         .map_or_else(|| PathBuf::from("fig5_small_deflection.rrd"), PathBuf::from);
-    let recording = FileRecording::create(&path)?;
+    let recording = Recording::create(&path)?;
     let rec = recording.stream();
 
     println!("Fig. 5: cantilever with M0 = P at the free end (L = EI = 1)");
@@ -64,7 +64,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             -delta, -slope, row[0].0, row[1].0, row[0].1, row[1].1
         );
     }
-    let path = recording.finish()?;
+    recording.finish()?;
     println!(
         "recording: {} (open with `rerun {}`)",
         path.display(),

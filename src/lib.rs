@@ -1,8 +1,10 @@
 pub mod beam;
 pub mod cli;
 pub mod output;
+pub mod placement;
 pub mod planning;
 pub mod recording;
 pub mod scene;
 pub mod space;
+pub mod svg;
 pub mod validity;

@@ -324,3 +324,73 @@ fn bounds_margin(w: &Workspace, curve: &Aabb, required: f64) -> Result<f64, Inva
         })
     }
 }
+
+/// Where a path failed an independent recheck.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PathFault {
+    #[error("the path is empty")]
+    Empty,
+    #[error("the path starts at {0:?}, not at the start")]
+    WrongStart([f64; 5]),
+    #[error("the path ends at {0:?}, not at the goal")]
+    WrongGoal([f64; 5]),
+    #[error("motion {motion}, state {state} of {states}: {why}")]
+    Invalid {
+        motion: usize,
+        state: usize,
+        states: usize,
+        why: Invalidity,
+    },
+}
+
+/// An independent, brute-force recheck of a planned path: it starts at `start`, ends at
+/// `goal`, and every state along every motion is valid when the states are spaced so that
+/// no point of the curve moves more than `spacing` between two of them (by
+/// [`ValidityChecker::displacement_bound`]). Use a spacing finer than the scene's
+/// resolution (benches and tests use a tenth).
+///
+/// # Errors
+/// The first fault found.
+pub fn recheck_path(scene: &Scene, path: &[Config], spacing: f64) -> Result<(), PathFault> {
+    let (Some(first), Some(last)) = (path.first(), path.last()) else {
+        return Err(PathFault::Empty);
+    };
+    if *first != scene.start {
+        return Err(PathFault::WrongStart(first.to_array()));
+    }
+    if *last != scene.goal {
+        return Err(PathFault::WrongGoal(last.to_array()));
+    }
+    let mut checker = ValidityChecker::new(scene).map_err(|e| PathFault::Invalid {
+        motion: 0,
+        state: 0,
+        states: 0,
+        why: Invalidity::from(e),
+    })?;
+    let space = ConfigSpace::new(scene);
+    if path.len() == 1 {
+        return checker
+            .check_state(first)
+            .map_err(|why| PathFault::Invalid {
+                motion: 0,
+                state: 0,
+                states: 1,
+                why,
+            });
+    }
+    for (motion, w) in path.windows(2).enumerate() {
+        let states = (checker.displacement_bound(&w[0], &w[1]) / spacing)
+            .ceil()
+            .max(1.0) as usize;
+        for state in 0..=states {
+            let q = space.interpolate(&w[0], &w[1], state as f64 / states as f64);
+            checker.check_state(&q).map_err(|why| PathFault::Invalid {
+                motion,
+                state,
+                states,
+                why,
+            })?;
+        }
+    }
+    Ok(())
+}

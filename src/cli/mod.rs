@@ -1,7 +1,9 @@
 //! The `beamplan` command line (see `shared/spec/SCENES.md` for the contract).
 
+mod bench;
 mod check;
 mod plan;
+mod render;
 mod shape;
 
 use std::process::ExitCode;
@@ -24,6 +26,14 @@ pub enum CliError {
     Flag(&'static str, crate::scene::Problem),
     #[error("cannot write {0}: {1}; any earlier file there is untouched")]
     Write(std::path::PathBuf, std::io::Error),
+    #[error("cannot use the path file {0}: {1}")]
+    PathFile(std::path::PathBuf, String),
+    #[error(transparent)]
+    Recording(#[from] crate::recording::RecordingError),
+    #[error(
+        "{0} exists and is not a Rerun recording; beamplan will not overwrite it: move it away, or run `beamplan plan SCENE --rrd FILE` with another FILE"
+    )]
+    WouldOverwrite(std::path::PathBuf),
 }
 
 #[derive(Debug, Parser)]
@@ -33,8 +43,10 @@ pub enum CliError {
     about = "Plan quasi-static motions of planar elastic linear objects with the optimal beam"
 )]
 struct Cli {
+    /// Without a command: plan the built-in default scene (scenes/wall-gap.toml) and
+    /// record it to beamplan-wall-gap.rrd.
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -43,17 +55,57 @@ enum Command {
     Shape(shape::ShapeArgs),
     /// Plan a motion from the scene's start to its goal (exit 0 solved, 1 not in time, 2 bad input).
     Plan(plan::PlanArgs),
+    /// Benchmark planners on scenes over many seeds, rechecking every path (exit 0, or 1
+    /// when a path fails its recheck).
+    Bench(bench::BenchArgs),
+    /// Draw a scene, and a planned path, as an SVG picture.
+    Render(render::RenderArgs),
     /// Load a scene, describe it, and check its start and goal (exit 0 valid, 2 not).
     Check(check::CheckArgs),
+}
+
+/// The default shipped scene, built in so that `beamplan` works from any directory.
+pub const DEFAULT_SCENE: (&str, &str) = (
+    "scenes/wall-gap.toml",
+    include_str!("../../scenes/wall-gap.toml"),
+);
+
+/// Where `beamplan` with no arguments records its run (in the working directory).
+pub const QUICK_START_RECORDING: &str = "beamplan-wall-gap.rrd";
+
+/// `beamplan` with no arguments: plans the default scene and records the run, replacing
+/// an earlier recording but never another kind of file.
+fn quick_start() -> Result<ExitCode, CliError> {
+    let (name, text) = DEFAULT_SCENE;
+    let scene = crate::scene::Scene::parse(std::path::Path::new(name), text)?;
+    let rrd = std::path::Path::new(QUICK_START_RECORDING);
+    if rrd.exists() && !crate::recording::is_recording(rrd) {
+        return Err(CliError::WouldOverwrite(rrd.to_path_buf()));
+    }
+    eprintln!(
+        "beamplan: planning the built-in scene {name} (see `beamplan --help` for the commands)"
+    );
+    plan::run_scene(
+        &scene,
+        &plan::PlanArgs::quick_start(std::path::Path::new(name), rrd),
+    )
+}
+
+/// Writes an output file atomically (an earlier file there survives any failure).
+fn write_output(path: &std::path::Path, bytes: &[u8]) -> Result<(), CliError> {
+    crate::output::write_atomically(path, bytes).map_err(|e| CliError::Write(path.to_path_buf(), e))
 }
 
 /// Parses the arguments, runs the command, and maps its outcome to the exit status.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Shape(args) => shape::run(&args),
-        Command::Check(args) => check::run(&args),
-        Command::Plan(args) => plan::run(&args),
+        None => quick_start(),
+        Some(Command::Shape(args)) => shape::run(&args),
+        Some(Command::Check(args)) => check::run(&args),
+        Some(Command::Plan(args)) => plan::run(&args),
+        Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Render(args)) => render::run(&args),
     };
     match result {
         Ok(code) => code,

@@ -1,19 +1,17 @@
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::Args;
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
-use super::{CliError, EXIT_BAD_INPUT};
+use super::{CliError, EXIT_BAD_INPUT, write_output};
 use crate::beam::BeamModel;
 use crate::planning::{
-    Algorithm, Deformation, Objective, Outcome, Query, SHORTCUT_ATTEMPTS, Termination,
-    default_step, path_energy, path_length, shortcut,
+    Algorithm, Objective, Outcome, PlanRequest, Planned, SearchObserver, plan_scene,
 };
+use crate::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording};
 use crate::scene::{Problem, Scene};
-use crate::validity::ValidityChecker;
+use crate::space::ConfigSpace;
 
 #[derive(Debug, Args)]
 pub struct PlanArgs {
@@ -31,6 +29,16 @@ pub struct PlanArgs {
     /// Write the path file (JSON) here.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// Write a Rerun recording of the scene, the search and the solution here (open it
+    /// with `rerun FILE`).
+    #[arg(long, value_name = "FILE")]
+    rrd: Option<PathBuf>,
+    /// Stream the recording to a new Rerun viewer (`rerun` must be on PATH).
+    #[arg(long)]
+    spawn: bool,
+    /// Stream the recording to a running Rerun viewer (default address: the viewer's own).
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = DEFAULT_VIEWER_URL)]
+    connect: Option<String>,
     /// What rrt-star minimises: length (configuration path length), deformation (curvature
     /// energy along the path) or weighted:W (W * length + (1 - W) * deformation).
     #[arg(long, default_value = "length")]
@@ -68,8 +76,31 @@ struct PathFile {
     raw_waypoints: Vec<[f64; 5]>,
 }
 
+impl PlanArgs {
+    /// What `beamplan` with no arguments does: plan `scene` with its own settings and
+    /// record the run to `rrd`.
+    pub fn quick_start(scene: &Path, rrd: &Path) -> PlanArgs {
+        PlanArgs {
+            scene: scene.to_path_buf(),
+            planner: None,
+            seed: None,
+            time_limit: None,
+            json: None,
+            rrd: Some(rrd.to_path_buf()),
+            spawn: false,
+            connect: None,
+            objective: Objective::PathLength,
+            lower_energy: false,
+        }
+    }
+}
+
 pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
-    let scene = Scene::load(&args.scene)?;
+    run_scene(&Scene::load(&args.scene)?, args)
+}
+
+/// Plans `scene` (already loaded) as `args` say.
+pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     let algorithm = args.planner.unwrap_or(scene.planner.algorithm);
     let seed = args.seed.unwrap_or(scene.planner.seed);
     let time_limit = match args.time_limit {
@@ -77,30 +108,41 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
         Some(t) => Problem::positive(t).map_err(|p| CliError::Flag("--time-limit", p))?,
     };
 
-    let mut checker = ValidityChecker::new(&scene)?;
-    let space = crate::space::ConfigSpace::new(&scene);
-    let step = default_step(scene.object.length, scene.planner.resolution);
-    let deformation = Deformation::for_scene(&scene)?;
-    let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, seed)
-        .with_deformation(deformation)
-        .with_objective(args.objective);
-    let plan = algorithm.solve(&mut query, &Termination::none().time_limit(time_limit));
-    let mut path = plan.path.clone();
-    // Two-stage shortcuts and lowers the energy itself. Shortcutting only shortens, so it
-    // would undo an energy objective's work.
-    if algorithm != Algorithm::TwoStage {
-        let energy_objective =
-            algorithm == Algorithm::RrtStar && args.objective != Objective::PathLength;
-        if !energy_objective {
-            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_5407);
-            shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS);
-        }
-        if args.lower_energy {
-            path = deformation.lower_energy(&space, &mut checker, &path);
-        }
+    let recording = Recording::open(&Destinations {
+        file: args.rrd.clone(),
+        spawn: args.spawn,
+        connect: args.connect.clone(),
+    })?;
+    let log = PlanLog::new(recording.stream(), scene)?;
+    let recorded = recording.stream().is_enabled();
+    let mut search = log.search();
+    if recorded {
+        log.scene(scene);
     }
-
+    let request = PlanRequest {
+        algorithm,
+        seed,
+        time_limit,
+        objective: args.objective,
+        lower_energy: args.lower_energy,
+        first_solution: false,
+    };
+    let observer: Option<&mut dyn SearchObserver> = if recorded { Some(&mut search) } else { None };
+    let Planned {
+        plan,
+        path,
+        length,
+        energy,
+    } = plan_scene(scene, &request, observer)?;
+    search.finish();
     let solved = plan.outcome == Outcome::Solved;
+    if solved && recorded {
+        let space = ConfigSpace::new(scene);
+        log.solution(&space, &plan.path, &path, scene.planner.resolution);
+    }
+    // The recording is finished before the outcome is reported, so a failure to write it
+    // is reported (exit 2) instead of a success with a missing file.
+    let recorded_file = recording.finish()?;
     let report = PathFile {
         scene: scene.name.clone(),
         algorithm: algorithm.name(),
@@ -118,22 +160,41 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
         states_checked: plan.stats.states_checked,
         motions_checked: plan.stats.motions_checked,
         graph_size: plan.stats.graph_size,
-        path_length: path_length(&space, &path),
-        energy: path_energy(&space, &deformation.beam, &path, scene.planner.resolution),
+        path_length: length,
+        energy,
         raw_waypoints: plan.path.iter().map(|q| q.to_array()).collect(),
     };
     if let Some(file) = &args.json {
         let mut text = serde_json::to_vec_pretty(&report).map_err(std::io::Error::from)?;
         text.push(b'\n');
-        crate::output::write_atomically(file, &text)
-            .map_err(|e| CliError::Write(file.clone(), e))?;
+        write_output(file, &text)?;
     }
-    match &plan.outcome {
+    let code = report_outcome(scene, &plan.outcome, algorithm, &report, time_limit);
+    if let Some(file) = recorded_file {
+        eprintln!(
+            "recording: {} (open it with `rerun {}`)",
+            file.display(),
+            file.display()
+        );
+    }
+    Ok(code)
+}
+
+/// Prints how the run ended; returns the exit status.
+fn report_outcome(
+    scene: &Scene,
+    outcome: &Outcome,
+    algorithm: Algorithm,
+    report: &PathFile,
+    time_limit: f64,
+) -> ExitCode {
+    match outcome {
         Outcome::Solved => {
             println!(
-                "{}: solved by {} (seed {seed}) in {:.3} s: {} waypoints ({} before shortcutting), length {:.4}, energy {:.4}; {} iterations, {} states and {} motions checked, graph of {}",
+                "{}: solved by {} (seed {}) in {:.3} s: {} waypoints ({} before shortcutting), length {:.4}, energy {:.4}; {} iterations, {} states and {} motions checked, graph of {}",
                 scene.name,
                 algorithm.name(),
+                report.seed,
                 report.time_s,
                 report.waypoints.len(),
                 report.raw_waypoints.len(),
@@ -144,7 +205,7 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
                 report.motions_checked,
                 report.graph_size
             );
-            Ok(ExitCode::SUCCESS)
+            ExitCode::SUCCESS
         }
         Outcome::TimedOut => {
             println!(
@@ -154,19 +215,19 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
                 report.iterations,
                 report.graph_size
             );
-            Ok(ExitCode::from(1))
+            ExitCode::from(1)
         }
         Outcome::InvalidStart(why) | Outcome::InvalidGoal(why) => {
-            let (end, q) = match &plan.outcome {
+            let (end, q) = match outcome {
                 Outcome::InvalidStart(_) => ("start", scene.start),
                 _ => ("goal", scene.goal),
             };
             eprintln!(
                 "error: {}: the {end} {:?} is invalid: {why}",
-                args.scene.display(),
+                scene.path.display(),
                 q.to_array()
             );
-            Ok(ExitCode::from(EXIT_BAD_INPUT))
+            ExitCode::from(EXIT_BAD_INPUT)
         }
     }
 }

@@ -9,6 +9,7 @@ mod deformation;
 mod nearest;
 mod path;
 mod prm;
+mod request;
 mod rrt;
 mod rrt_star;
 
@@ -21,6 +22,7 @@ pub use deformation::lower_energy;
 pub use nearest::NearestTree;
 pub use path::{path_energy, path_length, shortcut};
 pub use prm::Prm;
+pub use request::{PlanRequest, Planned, plan_scene};
 
 use crate::beam::Beam;
 use crate::scene::{Config, Interval, Scene};
@@ -69,6 +71,18 @@ impl Validity for ValidityChecker<'_> {
     fn counts(&self) -> CheckCounts {
         self.counts
     }
+}
+
+/// What a planner reports while it searches, for recordings ([`crate::recording`]); every
+/// method does nothing unless overridden. Events carry no decisions back, so an observed
+/// run takes exactly the path an unobserved one does.
+pub trait SearchObserver {
+    /// Iteration `iteration` (from 1) begins.
+    fn iteration(&mut self, _iteration: u64) {}
+    /// The planner drew `q` from the space (goal-biased draws are not reported).
+    fn sampled(&mut self, _q: &Config) {}
+    /// The valid motion `from -> to` joined the tree or roadmap.
+    fn connected(&mut self, _from: &Config, _to: &Config) {}
 }
 
 /// When a planner stops: any of a deadline, an iteration count, and (for anytime planners)
@@ -260,6 +274,8 @@ pub struct Query<'a, S, V> {
     /// RRT-Connect alone.
     pub deformation: Option<Deformation>,
     pub objective: Objective,
+    /// Told about the search as it happens; `None` costs one branch per event.
+    pub observer: Option<&'a mut dyn SearchObserver>,
 }
 
 impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
@@ -280,7 +296,27 @@ impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
             rng: ChaCha8Rng::seed_from_u64(seed),
             deformation: None,
             objective: Objective::PathLength,
+            observer: None,
         }
+    }
+
+    pub fn with_observer(mut self, observer: &'a mut dyn SearchObserver) -> Self {
+        self.observer = Some(observer);
+        self
+    }
+
+    /// Tells the observer, if any, about an event.
+    fn observe(&mut self, event: impl FnOnce(&mut dyn SearchObserver)) {
+        if let Some(observer) = self.observer.as_deref_mut() {
+            event(observer);
+        }
+    }
+
+    /// A configuration from the space, reported to the observer.
+    fn sample(&mut self) -> Config {
+        let q = self.space.sample(&mut self.rng);
+        self.observe(|o| o.sampled(&q));
+        q
     }
 
     pub fn with_objective(mut self, objective: Objective) -> Self {

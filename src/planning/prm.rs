@@ -56,6 +56,7 @@ impl Prm {
                 self.edges[index].push((m, d));
                 let (a, b) = (self.root(m), self.root(index));
                 self.components[a.max(b)] = a.min(b);
+                query.observe(|o| o.connected(&self.nodes[m], &q));
             }
         }
         index
@@ -81,7 +82,8 @@ impl Prm {
                 break;
             }
             iteration += 1;
-            let q = query.space.sample(&mut query.rng);
+            query.observe(|o| o.iteration(iteration));
+            let q = query.sample();
             if query.validity.check_state(&q).is_ok() {
                 self.insert(query, q);
             }

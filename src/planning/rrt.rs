@@ -54,6 +54,7 @@ fn extend<S: StateSpace, V: Validity>(
         return Extension::Trapped;
     }
     let index = tree.push(query.space, to, near);
+    query.observe(|o| o.connected(&from, &to));
     if to == *target {
         Extension::Reached(index)
     } else {
@@ -79,6 +80,7 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
             break None;
         }
         iteration += 1;
+        query.observe(|o| o.iteration(iteration));
         let path = if connect {
             let path = connect_step(query, &mut trees, grow);
             grow = 1 - grow;
@@ -101,7 +103,7 @@ fn connect_step<S: StateSpace, V: Validity>(
     trees: &mut [Tree],
     grow: usize,
 ) -> Option<Vec<Config>> {
-    let target = query.space.sample(&mut query.rng);
+    let target = query.sample();
     let (first, second) = trees.split_at_mut(1);
     let (a, b) = if grow == 0 {
         (&mut first[0], &mut second[0])
@@ -139,7 +141,7 @@ fn rrt_step<S: StateSpace, V: Validity>(
     let target = if query.rng.random_bool(GOAL_BIAS) {
         query.goal
     } else {
-        query.space.sample(&mut query.rng)
+        query.sample()
     };
     let (Extension::Advanced(new) | Extension::Reached(new)) = extend(query, tree, &target) else {
         return None;

@@ -51,6 +51,7 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
             break;
         }
         iteration += 1;
+        query.observe(|o| o.iteration(iteration));
         let target = if query.rng.random_bool(GOAL_BIAS) {
             query.goal
         } else {
@@ -108,6 +109,7 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
         energies.push(to_energy);
         children.push(Vec::new());
         children[parent].push(new);
+        query.observe(|o| o.connected(&nodes[parent], &to));
         nearest.add(query.space, &to, new);
         for &m in &neighbours {
             let c = cost
@@ -122,6 +124,7 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
                 children[old].retain(|&k| k != m);
                 parents[m] = new;
                 children[new].push(m);
+                query.observe(|o| o.connected(&to, &nodes[m]));
                 // Lower the whole subtree's costs by the same amount.
                 let drop = costs[m] - c;
                 let mut stack = vec![m];

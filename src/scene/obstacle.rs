@@ -106,6 +106,20 @@ impl Obstacle {
         }
     }
 
+    /// The boundary as a closed polygon (first vertex not repeated), counter-clockwise;
+    /// a circle as a regular `circle_vertices`-gon inscribed in it.
+    pub fn outline(&self, circle_vertices: usize) -> Vec<Point> {
+        match &self.region {
+            Region::Circle { center, radius } => (0..circle_vertices)
+                .map(|i| {
+                    let a = std::f64::consts::TAU * i as f64 / circle_vertices as f64;
+                    Point::new(center.x + radius * a.cos(), center.y + radius * a.sin())
+                })
+                .collect(),
+            Region::Convex(v) | Region::Simple(v) => v.clone(),
+        }
+    }
+
     pub fn aabb(&self) -> &Aabb {
         &self.aabb
     }

@@ -1,0 +1,84 @@
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::Args;
+use serde::Deserialize;
+
+use super::{CliError, write_output};
+use crate::scene::{Config, Scene};
+use crate::svg::{Style, render};
+
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The scene file (TOML).
+    scene: PathBuf,
+    /// A path file written by `beamplan plan --json` for this scene.
+    #[arg(long)]
+    path: Option<PathBuf>,
+    /// Write the picture here (SVG).
+    #[arg(long, value_name = "OUT")]
+    svg: PathBuf,
+    /// Ghosted curves drawn along the path.
+    #[arg(long, default_value_t = Style::default().ghosts)]
+    ghosts: usize,
+}
+
+/// The part of the contract's path file a picture needs.
+#[derive(Deserialize)]
+struct PathFile {
+    scene: String,
+    solved: bool,
+    waypoints: Vec<[f64; 5]>,
+}
+
+/// Reads `file`'s waypoints; `None` for an unsolved run's file.
+fn read_path(file: &PathBuf, scene: &Scene) -> Result<Option<Vec<Config>>, CliError> {
+    let bad = |reason: String| CliError::PathFile(file.clone(), reason);
+    let text = std::fs::read_to_string(file).map_err(|e| bad(e.to_string()))?;
+    let parsed: PathFile = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
+    if parsed.scene != scene.name {
+        eprintln!(
+            "warning: {} was planned on the scene '{}', not '{}'",
+            file.display(),
+            parsed.scene,
+            scene.name
+        );
+    }
+    if !parsed.solved {
+        eprintln!("warning: {} holds no path (solved: false)", file.display());
+        return Ok(None);
+    }
+    let beam = scene.object.beam()?;
+    let mut path = Vec::with_capacity(parsed.waypoints.len());
+    for (i, w) in parsed.waypoints.iter().enumerate() {
+        let q = Config::from_array(*w);
+        beam.shape(q.delta, q.phi).map_err(|e| {
+            bad(format!(
+                "waypoint {i} {w:?} has no shape for this object: {e}"
+            ))
+        })?;
+        path.push(q);
+    }
+    if path.is_empty() {
+        return Err(bad("\"solved\" is true but \"waypoints\" is empty".into()));
+    }
+    Ok(Some(path))
+}
+
+pub fn run(args: &RenderArgs) -> Result<ExitCode, CliError> {
+    let scene = Scene::load(&args.scene)?;
+    let path = match &args.path {
+        Some(file) => read_path(file, &scene)?,
+        None => None,
+    };
+    let svg = render(
+        &scene,
+        path.as_deref(),
+        Style {
+            ghosts: args.ghosts,
+        },
+    )?;
+    write_output(&args.svg, svg.as_bytes())?;
+    eprintln!("picture: {}", args.svg.display());
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,319 @@
+//! What beamplan logs, and where: the scene (static), the search (on the `iteration`
+//! timeline), the solution (on the `step` timeline), and a blueprint that opens the viewer
+//! on the 2D plan beside the energy plot.
+
+use rerun::blueprint::{
+    Blueprint, BlueprintActivation, Horizontal, Spatial2DView, TimePanel, TimeSeriesView,
+};
+use rerun::{LineStrips2D, Points2D, Radius, RecordingStream, Scalars, Transform3D};
+
+use crate::beam::{Beam, Point, ShapeError};
+use crate::placement::{densify, world_curve};
+use crate::planning::{SearchObserver, StateSpace};
+use crate::scene::{Config, Scene};
+
+/// The entity paths of a plan's recording.
+pub mod entity {
+    /// Parent of everything drawn in the plane (it flips the viewer's y axis up).
+    pub const WORLD: &str = "world";
+    pub const WORKSPACE: &str = "world/scene/workspace";
+    pub const OBSTACLES: &str = "world/scene/obstacles";
+    pub const START: &str = "world/scene/start";
+    pub const GOAL: &str = "world/scene/goal";
+    /// Batches `world/search/samples/NNNN`: clamped ends of sampled configurations.
+    pub const SAMPLES: &str = "world/search/samples";
+    /// Batches `world/search/edges/NNNN`: clamped-end traces of the graph's motions.
+    pub const EDGES: &str = "world/search/edges";
+    /// Now and then, the whole curve of the latest sample.
+    pub const SAMPLE_SHAPE: &str = "world/search/sample_shape";
+    /// The path as planned, before post-processing: end traces and waypoint curves.
+    pub const RAW: &str = "world/raw";
+    /// The final path: end traces (static) and, per step, the curve and its ends.
+    pub const TRACES: &str = "world/solution/traces";
+    pub const CURVE: &str = "world/solution/curve";
+    pub const ENDS: &str = "world/solution/ends";
+    /// Curvature energy of the curve at each step.
+    pub const ENERGY: &str = "energy";
+    pub const ITERATION: &str = "iteration";
+    pub const STEP: &str = "step";
+}
+
+// Colours, RGBA.
+const OBSTACLE: [u8; 4] = [120, 120, 130, 255];
+const START: [u8; 4] = [40, 160, 70, 255];
+const GOAL: [u8; 4] = [200, 60, 50, 255];
+const SEARCH: [u8; 4] = [90, 130, 200, 140];
+const RAW: [u8; 4] = [230, 150, 40, 160];
+const SOLUTION: [u8; 4] = [30, 30, 30, 255];
+const FREE_END: [u8; 4] = [150, 60, 170, 255];
+
+/// Steps the solution's animation has at most.
+const MAX_STEPS: f64 = 400.0;
+
+fn xy(p: &Point) -> [f32; 2] {
+    [p.x as f32, p.y as f32]
+}
+
+/// Logs one plan: scene, search and solution, through a stream that may be disabled.
+///
+/// Logging never changes the plan: the search is observed, not steered. Rerun's `log`
+/// only fails on malformed component data, which finite coordinates cannot be; I/O errors
+/// surface when the recording is finished.
+pub struct PlanLog<'r> {
+    stream: &'r RecordingStream,
+    beam: Beam,
+    samples: usize,
+    /// Drawn width of the object: its radius, or a hairline for a zero radius.
+    width: Radius,
+}
+
+impl<'r> PlanLog<'r> {
+    /// # Errors
+    /// When the scene's object cannot form shapes (a loaded scene always can).
+    pub fn new(stream: &'r RecordingStream, scene: &Scene) -> Result<PlanLog<'r>, ShapeError> {
+        let radius = scene.object.radius as f32;
+        Ok(PlanLog {
+            stream,
+            beam: scene.object.beam()?,
+            samples: scene.object.samples.max(32),
+            width: if radius > 0.0 {
+                Radius::new_scene_units(radius)
+            } else {
+                Radius::new_ui_points(1.5)
+            },
+        })
+    }
+
+    fn curve(&self, q: &Config) -> Vec<[f32; 2]> {
+        world_curve(&self.beam, q, self.samples)
+            .map(|c| c.iter().map(xy).collect())
+            .unwrap_or_default()
+    }
+
+    /// The blueprint and the static scene: workspace, obstacles, start and goal curves.
+    pub fn scene(&self, scene: &Scene) {
+        let layout = Horizontal::new([
+            Spatial2DView::new(format!("{} (plane)", scene.name))
+                .with_origin("/")
+                .with_contents(["/world/**"])
+                .into(),
+            TimeSeriesView::new("curvature energy")
+                .with_origin("/")
+                .with_contents([format!("/{}", entity::ENERGY)])
+                .into(),
+        ])
+        .with_column_shares([3.0, 1.0]);
+        let blueprint =
+            Blueprint::new(layout).with_time_panel(TimePanel::new().with_timeline(entity::STEP));
+        blueprint
+            .send(self.stream, BlueprintActivation::default())
+            .ok();
+        let s = self.stream;
+        // The viewer's 2D views point y down; the scene's y points up.
+        s.log_static(entity::WORLD, &Transform3D::from_scale([1.0, -1.0, 1.0]))
+            .ok();
+        let (min, max) = (scene.workspace.min, scene.workspace.max);
+        let corners = [
+            (min.x, min.y),
+            (max.x, min.y),
+            (max.x, max.y),
+            (min.x, max.y),
+        ];
+        let mut frame: Vec<[f32; 2]> = corners.iter().map(|&(x, y)| [x as f32, y as f32]).collect();
+        frame.push(frame[0]);
+        s.log_static(
+            entity::WORKSPACE,
+            &LineStrips2D::new([frame]).with_colors([SOLUTION]),
+        )
+        .ok();
+        let outlines = scene.obstacles.iter().map(|o| {
+            let mut outline: Vec<[f32; 2]> = o.outline(64).iter().map(xy).collect();
+            outline.push(outline[0]);
+            outline
+        });
+        s.log_static(
+            entity::OBSTACLES,
+            &LineStrips2D::new(outlines)
+                .with_colors([OBSTACLE])
+                .with_radii([Radius::new_ui_points(2.0)])
+                .with_labels(
+                    scene
+                        .obstacles
+                        .iter()
+                        .map(|o| format!("obstacle {}", o.index)),
+                ),
+        )
+        .ok();
+        for (path, q, color) in [
+            (entity::START, &scene.start, START),
+            (entity::GOAL, &scene.goal, GOAL),
+        ] {
+            s.log_static(
+                path,
+                &LineStrips2D::new([self.curve(q)])
+                    .with_colors([color])
+                    .with_radii([self.width]),
+            )
+            .ok();
+        }
+    }
+
+    /// An observer that logs the search on the `iteration` timeline.
+    pub fn search(&self) -> SearchRecorder<'r> {
+        SearchRecorder {
+            log: PlanLog {
+                stream: self.stream,
+                beam: self.beam,
+                samples: self.samples,
+                width: self.width,
+            },
+            iteration: 0,
+            samples: Vec::new(),
+            edges: Vec::new(),
+            batches: 0,
+            logged: 0,
+            latest: None,
+        }
+    }
+
+    /// The path as planned (`raw`) and after post-processing (`path`), the latter
+    /// animated on the `step` timeline, interpolated at most `spacing` apart (or in at
+    /// most 400 steps).
+    pub fn solution(&self, space: &impl StateSpace, raw: &[Config], path: &[Config], spacing: f64) {
+        let s = self.stream;
+        s.reset_time();
+        let length: f64 = path.windows(2).map(|w| space.distance(&w[0], &w[1])).sum();
+        let spacing = spacing.max(length / MAX_STEPS);
+        let traces = |path: &[Config]| {
+            let dense = densify(space, path, spacing);
+            let curves: Vec<Vec<[f32; 2]>> = dense.iter().map(|q| self.curve(q)).collect();
+            let clamped: Vec<[f32; 2]> = dense.iter().map(|q| [q.x as f32, q.y as f32]).collect();
+            let free: Vec<[f32; 2]> = curves.iter().filter_map(|c| c.last().copied()).collect();
+            (dense, curves, clamped, free)
+        };
+        let (_, _, raw_clamped, raw_free) = traces(raw);
+        s.log_static(
+            format!("{}/traces", entity::RAW),
+            &LineStrips2D::new([raw_clamped, raw_free])
+                .with_colors([RAW])
+                .with_labels(["raw clamped end", "raw free end"]),
+        )
+        .ok();
+        s.log_static(
+            format!("{}/waypoints", entity::RAW),
+            &LineStrips2D::new(raw.iter().map(|q| self.curve(q))).with_colors([RAW]),
+        )
+        .ok();
+        let (dense, curves, clamped, free) = traces(path);
+        s.log_static(
+            entity::TRACES,
+            &LineStrips2D::new([clamped, free])
+                .with_colors([SOLUTION, FREE_END])
+                .with_labels(["clamped end", "free end"]),
+        )
+        .ok();
+        for (step, (q, curve)) in dense.iter().zip(curves).enumerate() {
+            s.set_time_sequence(entity::STEP, step as i64);
+            let energy = self
+                .beam
+                .shape(q.delta, q.phi)
+                .map_or(f64::NAN, |shape| shape.curvature_energy());
+            if let (Some(&first), Some(&last)) = (curve.first(), curve.last()) {
+                s.log(
+                    entity::ENDS,
+                    &Points2D::new([first, last])
+                        .with_colors([SOLUTION, FREE_END])
+                        .with_radii([Radius::new_ui_points(4.0)]),
+                )
+                .ok();
+            }
+            s.log(
+                entity::CURVE,
+                &LineStrips2D::new([curve])
+                    .with_colors([SOLUTION])
+                    .with_radii([self.width]),
+            )
+            .ok();
+            if energy.is_finite() {
+                s.log(entity::ENERGY, &Scalars::new([energy])).ok();
+            }
+        }
+        s.reset_time();
+    }
+}
+
+/// Logs a search as it happens, in batches (a new entity per batch, so that the viewer
+/// shows everything up to the time cursor): samples, graph motions, and now and then a
+/// sampled curve. Batches grow with the graph, so a long search makes a few hundred of
+/// them, not one per iteration.
+pub struct SearchRecorder<'r> {
+    log: PlanLog<'r>,
+    iteration: u64,
+    samples: Vec<[f32; 2]>,
+    edges: Vec<[[f32; 2]; 2]>,
+    batches: usize,
+    logged: usize,
+    latest: Option<Config>,
+}
+
+impl SearchRecorder<'_> {
+    fn flush(&mut self) {
+        if self.samples.is_empty() && self.edges.is_empty() {
+            return;
+        }
+        let s = self.log.stream;
+        s.set_time_sequence(entity::ITERATION, self.iteration as i64);
+        let batch = self.batches;
+        s.log(
+            format!("{}/{batch:04}", entity::SAMPLES),
+            &Points2D::new(self.samples.drain(..))
+                .with_colors([SEARCH])
+                .with_radii([Radius::new_ui_points(1.5)]),
+        )
+        .ok();
+        self.logged += self.edges.len();
+        s.log(
+            format!("{}/{batch:04}", entity::EDGES),
+            &LineStrips2D::new(self.edges.drain(..))
+                .with_colors([SEARCH])
+                .with_radii([Radius::new_ui_points(0.75)]),
+        )
+        .ok();
+        if let Some(q) = self.latest.take() {
+            s.log(
+                entity::SAMPLE_SHAPE,
+                &LineStrips2D::new([self.log.curve(&q)])
+                    .with_colors([SEARCH])
+                    .with_radii([self.log.width]),
+            )
+            .ok();
+        }
+        self.batches += 1;
+    }
+
+    /// Logs what is pending; call when the search has ended.
+    pub fn finish(mut self) {
+        self.flush();
+        self.log.stream.reset_time();
+    }
+}
+
+impl SearchObserver for SearchRecorder<'_> {
+    fn iteration(&mut self, iteration: u64) {
+        // Batches of at least 32 events and an eighth of what is logged.
+        if self.samples.len() + self.edges.len() >= (self.logged / 8).max(32) {
+            self.flush();
+        }
+        self.iteration = iteration;
+    }
+
+    fn sampled(&mut self, q: &Config) {
+        self.samples.push([q.x as f32, q.y as f32]);
+        self.latest = Some(*q);
+    }
+
+    fn connected(&mut self, from: &Config, to: &Config) {
+        self.edges
+            .push([[from.x as f32, from.y as f32], [to.x as f32, to.y as f32]]);
+    }
+}

@@ -1,0 +1,168 @@
+//! Rerun recordings: where a run's log goes (an atomic `.rrd` file, a spawned viewer, a
+//! running viewer, or several), and what beamplan logs ([`PlanLog`]).
+//!
+//! Everything is logged through one [`rerun::RecordingStream`]; a disabled stream
+//! (`RecordingStream::disabled()`) makes every call a no-op, so tests and unrecorded runs
+//! pay nothing.
+
+mod log;
+
+use std::path::{Path, PathBuf};
+
+use rerun::external::re_uri::ProxyUri;
+use rerun::sink::{FileSink, GrpcSink, LogSink};
+use rerun::{RecordingStream, RecordingStreamBuilder};
+
+pub use log::{PlanLog, SearchRecorder, entity};
+
+use crate::output::temporary_path;
+
+/// Application id under which every beamplan recording is filed in the viewer.
+pub const APPLICATION_ID: &str = "beamplan";
+
+/// The address `rerun` listens on by default (what `--connect` uses without a URL).
+pub const DEFAULT_VIEWER_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
+
+/// Why a recording could not be made or kept.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordingError {
+    #[error(
+        "cannot create the recording {path}: {reason}; check that its directory exists and is writable"
+    )]
+    Create { path: PathBuf, reason: String },
+    #[error(
+        "cannot start the Rerun viewer: {0}; install it with `pip install rerun-sdk==0.36.3` so that `rerun` is on PATH, or use --rrd FILE"
+    )]
+    Spawn(String),
+    #[error("'{url}' is not a viewer address: {reason}; use the form {DEFAULT_VIEWER_URL}")]
+    Url { url: String, reason: String },
+    #[error(
+        "cannot finish the recording {path}: {reason}; the previous file, if any, is untouched"
+    )]
+    Finish { path: PathBuf, reason: String },
+}
+
+/// Where a recording goes: any of a file, a viewer spawned for it, a running viewer.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Destinations {
+    pub file: Option<PathBuf>,
+    pub spawn: bool,
+    /// A viewer's gRPC proxy address, e.g. [`DEFAULT_VIEWER_URL`].
+    pub connect: Option<String>,
+}
+
+impl Destinations {
+    pub fn is_empty(&self) -> bool {
+        self.file.is_none() && !self.spawn && self.connect.is_none()
+    }
+}
+
+/// A recording in progress. A file is written beside its path and moved into place only
+/// by [`Recording::finish`], so that an interrupted or failed run never leaves a
+/// truncated `.rrd` where an earlier good one was.
+pub struct Recording {
+    stream: RecordingStream,
+    file: Option<(PathBuf, PathBuf)>,
+}
+
+impl Recording {
+    /// A recording to a file only.
+    ///
+    /// # Errors
+    /// [`RecordingError::Create`] when the file cannot be created.
+    pub fn create(path: &Path) -> Result<Recording, RecordingError> {
+        Recording::open(&Destinations {
+            file: Some(path.to_path_buf()),
+            ..Destinations::default()
+        })
+    }
+
+    /// Starts a recording to `to`; with no destination, a disabled one.
+    ///
+    /// # Errors
+    /// When the file cannot be created, the viewer not spawned, or the URL not parsed.
+    pub fn open(to: &Destinations) -> Result<Recording, RecordingError> {
+        if to.is_empty() {
+            return Ok(Recording {
+                stream: RecordingStream::disabled(),
+                file: None,
+            });
+        }
+        let mut sinks: Vec<Box<dyn LogSink>> = Vec::new();
+        let file = to
+            .file
+            .as_ref()
+            .map(|path| (temporary_path(path), path.clone()));
+        if let Some((temporary, path)) = &file {
+            let sink = FileSink::new(temporary).map_err(|e| RecordingError::Create {
+                path: path.clone(),
+                reason: e.to_string(),
+            })?;
+            sinks.push(Box::new(sink));
+        }
+        if to.spawn {
+            let info = rerun::spawn(&rerun::SpawnOptions::default())
+                .map_err(|e| RecordingError::Spawn(e.to_string()))?;
+            let url = format!("rerun+http://127.0.0.1:{}/proxy", info.port);
+            sinks.push(Box::new(GrpcSink::new(proxy_uri(&url)?)));
+        }
+        if let Some(url) = &to.connect {
+            sinks.push(Box::new(GrpcSink::new(proxy_uri(url)?)));
+        }
+        let stream = RecordingStreamBuilder::new(APPLICATION_ID)
+            .set_sinks(sinks)
+            .map_err(|e| RecordingError::Create {
+                path: file.as_ref().map(|f| f.1.clone()).unwrap_or_default(),
+                reason: e.to_string(),
+            })?;
+        Ok(Recording { stream, file })
+    }
+
+    pub fn stream(&self) -> &RecordingStream {
+        &self.stream
+    }
+
+    /// Flushes everything and moves the file, if any, into place; returns its path.
+    ///
+    /// # Errors
+    /// [`RecordingError::Finish`] when flushing or renaming fails (the temporary file is
+    /// removed).
+    pub fn finish(self) -> Result<Option<PathBuf>, RecordingError> {
+        let flushed = self.stream.flush_blocking().map_err(|e| e.to_string());
+        drop(self.stream);
+        let Some((temporary, path)) = self.file else {
+            return Ok(None);
+        };
+        let result =
+            flushed.and_then(|()| std::fs::rename(&temporary, &path).map_err(|e| e.to_string()));
+        if result.is_err() {
+            let _ = std::fs::remove_file(&temporary);
+        }
+        result
+            .map(|()| Some(path.clone()))
+            .map_err(|reason| RecordingError::Finish { path, reason })
+    }
+}
+
+/// Whether `path` starts like a Rerun recording (its magic bytes).
+pub fn is_recording(path: &Path) -> bool {
+    use std::io::Read;
+    let mut magic = [0u8; 4];
+    std::fs::File::open(path)
+        .and_then(|mut f| f.read_exact(&mut magic))
+        .is_ok_and(|()| &magic == b"RRF2")
+}
+
+fn proxy_uri(url: &str) -> Result<ProxyUri, RecordingError> {
+    match url.parse() {
+        Ok(rerun::external::re_uri::RedapUri::Proxy(uri)) => Ok(uri),
+        Ok(_) => Err(RecordingError::Url {
+            url: url.to_string(),
+            reason: "it is not a proxy endpoint (it must end in /proxy)".into(),
+        }),
+        Err(e) => Err(RecordingError::Url {
+            url: url.to_string(),
+            reason: e.to_string(),
+        }),
+    }
+}
