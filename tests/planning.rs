@@ -6,26 +6,13 @@ mod common;
 use beamplan::planning::{Algorithm, Outcome, Query, Termination, default_step};
 use beamplan::scene::{Config, Scene};
 use beamplan::space::ConfigSpace;
-use beamplan::validity::ValidityChecker;
+use beamplan::validity::{ValidityChecker, recheck_path};
 use common::scenes::{shipped, shipped_named};
 
-/// Every state along every motion at resolution / 10 of curve displacement is valid.
+/// Starts and ends exactly at start and goal, and every state along every motion at
+/// resolution / 10 of curve displacement is valid (the library's independent recheck).
 fn recheck(scene: &Scene, path: &[Config]) -> Result<(), String> {
-    let mut checker = ValidityChecker::new(scene).unwrap();
-    let space = ConfigSpace::new(scene);
-    let fine = scene.planner.resolution / 10.0;
-    for (k, w) in path.windows(2).enumerate() {
-        let n = (checker.displacement_bound(&w[0], &w[1]) / fine)
-            .ceil()
-            .max(1.0) as usize;
-        for i in 0..=n {
-            let q = space.interpolate(&w[0], &w[1], i as f64 / n as f64);
-            checker
-                .check_state(&q)
-                .map_err(|e| format!("motion {k}, t = {}/{n}: {e}", i))?;
-        }
-    }
-    Ok(())
+    recheck_path(scene, path, scene.planner.resolution / 10.0).map_err(|e| e.to_string())
 }
 
 /// Runs `algorithm` on `scene` for seeds 0..10 and returns the number solved.

@@ -55,7 +55,7 @@ pub(super) fn solve<S: StateSpace, V: Validity>(
         let target = if query.rng.random_bool(GOAL_BIAS) {
             query.goal
         } else {
-            query.space.sample(&mut query.rng)
+            query.sample()
         };
         let near = nearest.nearest(query.space, &target);
         let to = query.steer(&nodes[near], &target);

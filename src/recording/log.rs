@@ -264,21 +264,25 @@ impl SearchRecorder<'_> {
         let s = self.log.stream;
         s.set_time_sequence(entity::ITERATION, self.iteration as i64);
         let batch = self.batches;
-        s.log(
-            format!("{}/{batch:04}", entity::SAMPLES),
-            &Points2D::new(self.samples.drain(..))
-                .with_colors([SEARCH])
-                .with_radii([Radius::new_ui_points(1.5)]),
-        )
-        .ok();
-        self.logged += self.edges.len();
-        s.log(
-            format!("{}/{batch:04}", entity::EDGES),
-            &LineStrips2D::new(self.edges.drain(..))
-                .with_colors([SEARCH])
-                .with_radii([Radius::new_ui_points(0.75)]),
-        )
-        .ok();
+        if !self.samples.is_empty() {
+            s.log(
+                format!("{}/{batch:04}", entity::SAMPLES),
+                &Points2D::new(self.samples.drain(..))
+                    .with_colors([SEARCH])
+                    .with_radii([Radius::new_ui_points(1.5)]),
+            )
+            .ok();
+        }
+        if !self.edges.is_empty() {
+            self.logged += self.edges.len();
+            s.log(
+                format!("{}/{batch:04}", entity::EDGES),
+                &LineStrips2D::new(self.edges.drain(..))
+                    .with_colors([SEARCH])
+                    .with_radii([Radius::new_ui_points(0.75)]),
+            )
+            .ok();
+        }
         if let Some(q) = self.latest.take() {
             s.log(
                 entity::SAMPLE_SHAPE,

@@ -1,0 +1,158 @@
+//! `beamplan render`: a well-formed SVG for every shipped scene, with and without a path.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use beamplan::planning::{PlanRequest, plan_scene};
+use beamplan::svg::{Style, render};
+use common::scenes::shipped;
+
+/// Checks that `svg` is well-formed XML as this renderer writes it: one root `svg`
+/// element, every tag closed in order, attribute values quoted, no stray `<` or `&`.
+/// Returns the element names in document order.
+fn well_formed(svg: &str) -> Result<Vec<String>, String> {
+    let mut stack: Vec<String> = Vec::new();
+    let mut elements = Vec::new();
+    let mut rest = svg.trim_end();
+    if !rest.starts_with("<svg ") {
+        return Err("does not start with <svg".into());
+    }
+    while let Some(open) = rest.find('<') {
+        let text = &rest[..open];
+        if text.contains('>')
+            || text
+                .replace("&amp;", "")
+                .replace("&lt;", "")
+                .replace("&gt;", "")
+                .replace("&quot;", "")
+                .contains('&')
+        {
+            return Err(format!("bad text {text:?}"));
+        }
+        let close = rest[open..].find('>').ok_or("unclosed tag")? + open;
+        let tag = &rest[open + 1..close];
+        if tag.contains('<') {
+            return Err(format!("'<' inside tag {tag:?}"));
+        }
+        if !tag.matches('"').count().is_multiple_of(2) {
+            return Err(format!("unbalanced quotes in {tag:?}"));
+        }
+        if let Some(name) = tag.strip_prefix('/') {
+            if stack.pop().as_deref() != Some(name) {
+                return Err(format!("</{name}> closes the wrong element"));
+            }
+        } else {
+            let name = tag
+                .split_whitespace()
+                .next()
+                .ok_or("empty tag")?
+                .trim_end_matches('/');
+            if stack.is_empty() && !elements.is_empty() {
+                return Err(format!("second root element {name}"));
+            }
+            elements.push(name.to_string());
+            if !tag.ends_with('/') {
+                stack.push(name.to_string());
+            }
+        }
+        rest = &rest[close + 1..];
+    }
+    if !stack.is_empty() || !rest.trim().is_empty() {
+        return Err(format!("unclosed elements {stack:?}"));
+    }
+    Ok(elements)
+}
+
+#[test]
+fn every_shipped_scene_renders_well_formed_with_its_obstacles_and_a_path() {
+    for scene in shipped() {
+        let plain = render(&scene, None, Style::default()).unwrap();
+        let elements = well_formed(&plain).unwrap_or_else(|e| panic!("{}: {e}", scene.name));
+        let shapes = elements
+            .iter()
+            .filter(|e| *e == "polygon" || *e == "circle")
+            .count();
+        // Each obstacle, plus the clamped-end dots of start and goal.
+        assert_eq!(shapes, scene.obstacles.len() + 2, "{}", scene.name);
+
+        let request = PlanRequest {
+            first_solution: true,
+            ..PlanRequest::for_scene(&scene)
+        };
+        let planned = plan_scene(&scene, &request, None).unwrap();
+        assert!(planned.solved(), "{}", scene.name);
+        let with_path = render(&scene, Some(&planned.path), Style { ghosts: 5 }).unwrap();
+        let elements = well_formed(&with_path).unwrap_or_else(|e| panic!("{}: {e}", scene.name));
+        // Start, goal, two end traces and five ghosts.
+        let curves = elements.iter().filter(|e| *e == "polyline").count();
+        assert_eq!(curves, 2 + 2 + 5, "{}", scene.name);
+    }
+}
+
+#[test]
+fn the_checker_rejects_malformed_svg() {
+    for bad in [
+        "<svg a=\"1\"><g></svg>",
+        "<svg a=\"1\"><g/></svg><svg a=\"1\"></svg>",
+        "<svg a=\"1>\"</svg>",
+        "<svg a=\"1\">R&D</svg>",
+    ] {
+        assert!(well_formed(bad).is_err(), "{bad}");
+    }
+    assert!(well_formed("<svg a=\"1\"><title>R&amp;D</title></svg>\n").is_ok());
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn beamplan(dir: &Path, args: &[&str]) -> (i32, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_beamplan"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn render_draws_a_planned_path_file_and_rejects_bad_ones() {
+    let dir = scratch("render");
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/wall-gap.toml");
+    let scene = scene.to_str().unwrap();
+    assert_eq!(beamplan(&dir, &["plan", scene, "--json", "path.json"]).0, 0);
+    let (code, err) = beamplan(
+        &dir,
+        &["render", scene, "--path", "path.json", "--svg", "out.svg"],
+    );
+    assert_eq!(code, 0, "{err}");
+    let svg = std::fs::read_to_string(dir.join("out.svg")).unwrap();
+    assert!(well_formed(&svg).unwrap().contains(&"polyline".to_string()));
+
+    std::fs::write(dir.join("broken.json"), "{\"scene\": \"wall-gap\"").unwrap();
+    let waypoint = "[0.4, 1.5, 0.0, 5.0, 0.0]"; // delta 5 is longer than the object
+    std::fs::write(
+        dir.join("impossible.json"),
+        format!("{{\"scene\": \"wall-gap\", \"solved\": true, \"waypoints\": [{waypoint}]}}"),
+    )
+    .unwrap();
+    for (file, needle) in [
+        ("broken.json", "broken.json"),
+        ("impossible.json", "waypoint 0"),
+        ("missing.json", "missing.json"),
+    ] {
+        let (code, err) = beamplan(&dir, &["render", scene, "--path", file, "--svg", "out.svg"]);
+        assert_eq!(code, 2, "{file}: {err}");
+        assert!(err.contains(needle), "{file}: {err}");
+        // The earlier picture is untouched.
+        assert_eq!(std::fs::read_to_string(dir.join("out.svg")).unwrap(), svg);
+    }
+}
