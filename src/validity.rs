@@ -14,7 +14,7 @@ use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::beam::{Beam, Point, ShapeError, ShapeSampler};
-use crate::scene::{Config, Scene, Workspace};
+use crate::scene::{Config, Obstacle, Piece, Scene, Workspace};
 use crate::space::{ConfigSpace, wrap_angle};
 
 /// Segments per bounding box of the curve's narrow phase.
@@ -77,12 +77,16 @@ pub struct ValidityChecker<'s> {
     space: ConfigSpace,
     beam: Beam,
     sampler: ShapeSampler,
+    /// The obstacles' convex pieces, and the bounding volume hierarchy over them.
+    pieces: Vec<Piece>,
     bvh: Bvh,
     mode: MotionCheck,
     resolution: f64,
     local: Vec<Point>,
     world: Vec<Point>,
     chunks: Vec<Aabb>,
+    /// Pieces near the curve being checked, by box distance (reused between checks).
+    candidates: Vec<(f64, usize)>,
     queue: VecDeque<(usize, usize)>,
     /// Work done so far.
     pub counts: CheckCounts,
@@ -93,18 +97,21 @@ impl<'s> ValidityChecker<'s> {
     /// When the scene's object cannot form shapes (a loaded scene always can).
     pub fn new(scene: &'s Scene) -> Result<ValidityChecker<'s>, ShapeError> {
         let object = &scene.object;
-        let aabbs: Vec<Aabb> = scene.obstacles.iter().map(|o| *o.aabb()).collect();
+        let pieces: Vec<Piece> = scene.obstacles.iter().flat_map(Obstacle::pieces).collect();
+        let aabbs: Vec<Aabb> = pieces.iter().map(|p| *p.aabb()).collect();
         Ok(ValidityChecker {
             scene,
             space: ConfigSpace::new(scene),
             beam: object.beam()?,
             sampler: ShapeSampler::new(object.model, object.samples)?,
             bvh: Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs),
+            pieces,
             mode: MotionCheck::default(),
             resolution: scene.planner.resolution,
             local: Vec::with_capacity(object.samples),
             world: Vec::with_capacity(object.samples),
             chunks: Vec::new(),
+            candidates: Vec::new(),
             queue: VecDeque::new(),
             counts: CheckCounts::default(),
         })
@@ -146,10 +153,36 @@ impl<'s> ValidityChecker<'s> {
         let curve = self.chunks[1..]
             .iter()
             .fold(self.chunks[0], |all, chunk| all.merged(chunk));
-        let mut margin = bounds_margin(&self.scene.workspace, &curve, required)?.min(cutoff);
+        let margin = bounds_margin(&self.scene.workspace, &curve, required)?.min(cutoff);
         let query = curve.loosened(required + margin);
-        for leaf in self.bvh.intersect_aabb(&query) {
-            let obstacle = &self.scene.obstacles[leaf as usize];
+        // Nearest boxes first: the margin shrinks early, and farther pieces are then skipped.
+        let mut candidates = std::mem::take(&mut self.candidates);
+        candidates.clear();
+        candidates.extend(self.bvh.intersect_aabb(&query).map(|leaf| {
+            (
+                box_distance(&curve, self.pieces[leaf as usize].aabb()),
+                leaf as usize,
+            )
+        }));
+        candidates.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let result = self.margin_among(&candidates, required, margin);
+        self.candidates = candidates;
+        result
+    }
+
+    /// The margin left by the `candidates` (box distance, piece), sorted by box distance.
+    fn margin_among(
+        &self,
+        candidates: &[(f64, usize)],
+        required: f64,
+        mut margin: f64,
+    ) -> Result<f64, Invalidity> {
+        let last = self.world.len() - 1;
+        for &(box_gap, piece) in candidates {
+            if box_gap > required + margin {
+                break;
+            }
+            let obstacle = &self.pieces[piece];
             // Pieces farther than this can neither collide nor lower the margin.
             let near = obstacle.aabb().loosened(required + margin);
             let mut closest = f64::INFINITY;
@@ -323,6 +356,14 @@ fn bounds_margin(w: &Workspace, curve: &Aabb, required: f64) -> Result<f64, Inva
             required,
         })
     }
+}
+
+/// Euclidean distance between two boxes (0 when they overlap): no point of one is nearer
+/// the other.
+fn box_distance(a: &Aabb, b: &Aabb) -> f64 {
+    let dx = (a.mins.x - b.maxs.x).max(b.mins.x - a.maxs.x).max(0.0);
+    let dy = (a.mins.y - b.maxs.y).max(b.mins.y - a.maxs.y).max(0.0);
+    dx.hypot(dy)
 }
 
 /// Where a path failed an independent recheck.

@@ -263,7 +263,9 @@ fn prm_roadmap_serves_a_second_query() {
         (again.path[0], *again.path.last().unwrap()),
         (scene.goal, scene.start)
     );
-    recheck(&scene, &again.path).unwrap();
+    // The recheck wants start to goal: the same motions, walked back.
+    let back: Vec<Config> = again.path.iter().rev().copied().collect();
+    recheck(&scene, &back).unwrap();
     assert!(
         again.stats.iterations * 10 < plan.stats.iterations.max(10),
         "second query took {} iterations, the first {}",

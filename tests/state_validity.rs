@@ -239,3 +239,57 @@ fn segment_distances_match_parry() {
     }
     assert!(compared > 50_000);
 }
+
+/// The checker bounds non-convex obstacles by convex pieces (ear-clipping triangles): the
+/// least distance to the pieces is the distance to the obstacle, inside and out.
+#[test]
+fn convex_pieces_give_the_distance_to_non_convex_polygons() {
+    use beamplan::beam::Point;
+    // A C-shaped cup, a comb with collinear vertices along its spine, and a star.
+    let star: Vec<String> = (0..14)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / 14.0;
+            let r = if i % 2 == 0 { 0.6 } else { 0.25 };
+            format!("[{}, {}]", 2.0 + r * a.cos(), 1.5 + r * a.sin())
+        })
+        .collect();
+    let scene = scene(
+        "",
+        &format!(
+            "[[obstacles]]\npolygon = [[0.5, 0.3], [1.5, 0.3], [1.5, 1.5], [0.5, 1.5], [0.5, 1.2], [1.2, 1.2], [1.2, 0.6], [0.5, 0.6]]\n\
+             [[obstacles]]\npolygon = [[2.6, 0.2], [3.8, 0.2], [3.8, 0.4], [3.6, 0.4], [3.6, 1.0], [3.5, 1.0], [3.5, 0.4], [3.2, 0.4], [3.2, 1.0], [3.1, 1.0], [3.1, 0.4], [2.8, 0.4], [2.8, 1.0], [2.7, 1.0], [2.7, 0.4], [2.6, 0.4], [2.6, 0.3]]\n\
+             [[obstacles]]\npolygon = [{}]",
+            star.join(", ")
+        ),
+    );
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let mut inside = 0;
+    for obstacle in &scene.obstacles {
+        let pieces = obstacle.pieces();
+        assert!(
+            pieces.len() > 1,
+            "obstacle {} was not split",
+            obstacle.index
+        );
+        assert!(pieces.iter().all(|p| p.index == obstacle.index));
+        for _ in 0..20_000 {
+            let a = Point::new(rng.random_range(0.0..4.0), rng.random_range(0.0..2.5));
+            let b = a + nalgebra::Vector2::new(
+                rng.random_range(-0.2..0.2),
+                rng.random_range(-0.2..0.2),
+            );
+            let whole = obstacle.distance_to_segment(&a, &b);
+            let split = pieces
+                .iter()
+                .map(|p| p.distance_to_segment(&a, &b))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                (whole - split).abs() < 1e-12,
+                "obstacle {}: {whole} vs {split} for {a} {b}",
+                obstacle.index
+            );
+            inside += usize::from(whole == 0.0);
+        }
+    }
+    assert!(inside > 1000, "only {inside} touching segments");
+}

@@ -96,7 +96,8 @@ impl Quartiles {
     }
 }
 
-/// One scene and planner over all its runs; time, length and energy over solved runs.
+/// One scene and planner over all its runs: time over all runs, length and energy over
+/// solved runs.
 #[derive(Debug, Serialize)]
 struct Summary {
     scene: String,
@@ -170,7 +171,8 @@ fn summarise(runs: &[Run]) -> Vec<Summary> {
             runs: chunk.len(),
             solved: solved.len(),
             success_rate: solved.len() as f64 / chunk.len() as f64,
-            time_s: over(|r| Some(r.time_s)),
+            // Over all runs, as OMPL does: an unsolved run took its whole limit.
+            time_s: Quartiles::of(chunk.iter().map(|r| r.time_s).collect()),
             path_length: over(|r| r.path_length),
             energy: over(|r| r.energy),
             recheck_failures: chunk.iter().filter(|r| r.recheck == Some(false)).count(),
@@ -323,7 +325,7 @@ pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
     let mut out = std::io::stdout().lock();
     writeln!(
         out,
-        "{} runs ({} per scene and planner, seeds {}..{}), {jobs} at a time on {cores} cores; time, length and energy over solved runs: median [quartiles]\n",
+        "{} runs ({} per scene and planner, seeds {}..{}), {jobs} at a time on {cores} cores; median [quartiles] of time over all runs, of length and energy over solved runs\n",
         runs.len(),
         args.runs,
         args.seed,

@@ -8,7 +8,7 @@ mod obstacle;
 use std::path::{Path, PathBuf};
 
 pub use error::{Problem, SceneError};
-pub use obstacle::{Obstacle, ObstacleKind};
+pub use obstacle::{Obstacle, ObstacleKind, Piece};
 
 use crate::beam::{Beam, BeamModel, Point, ShapeError};
 use crate::planning::Algorithm;

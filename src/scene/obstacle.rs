@@ -134,7 +134,59 @@ impl Obstacle {
     /// lies inside.
     #[inline]
     pub fn distance_to_segment(&self, a: &Point, b: &Point) -> f64 {
+        self.region.distance_to_segment(a, b)
+    }
+
+    /// The obstacle as convex pieces whose union it is: itself when convex (or a circle),
+    /// else the triangles of an ear-clipping triangulation. A checker that bounds each
+    /// piece separately looks at the few edges near a curve instead of all of them, and
+    /// the distance to the obstacle is the least distance to a piece.
+    pub fn pieces(&self) -> Vec<Piece> {
+        let piece = |region: Region| Piece {
+            index: self.index,
+            aabb: region.aabb(),
+            region,
+        };
         match &self.region {
+            Region::Simple(v) => match triangulate(v) {
+                Some(triangles) => triangles
+                    .into_iter()
+                    .map(|t| piece(Region::Convex(t.to_vec())))
+                    .collect(),
+                // Rounding can hide every ear of a nearly degenerate polygon: keep it whole.
+                None => vec![piece(self.region.clone())],
+            },
+            region => vec![piece(region.clone())],
+        }
+    }
+}
+
+/// A convex part of an obstacle (see [`Obstacle::pieces`]).
+#[derive(Debug, Clone)]
+pub struct Piece {
+    /// The obstacle's index in the scene file's list.
+    pub index: usize,
+    region: Region,
+    aabb: Aabb,
+}
+
+impl Piece {
+    pub fn aabb(&self) -> &Aabb {
+        &self.aabb
+    }
+
+    /// Distance from the segment `ab` to the piece; 0 where they touch or the segment lies
+    /// inside.
+    #[inline]
+    pub fn distance_to_segment(&self, a: &Point, b: &Point) -> f64 {
+        self.region.distance_to_segment(a, b)
+    }
+}
+
+impl Region {
+    #[inline]
+    fn distance_to_segment(&self, a: &Point, b: &Point) -> f64 {
+        match self {
             Region::Circle { center, radius } => {
                 (point_segment_distance(center, a, b) - radius).max(0.0)
             }
@@ -142,6 +194,48 @@ impl Obstacle {
             Region::Simple(v) => polygon_segment_distance(v, a, b, |p| point_in_poly2d(p, v)),
         }
     }
+
+    fn aabb(&self) -> Aabb {
+        match self {
+            Region::Circle { center, radius } => Aabb::new(
+                Point::new(center.x - radius, center.y - radius),
+                Point::new(center.x + radius, center.y + radius),
+            ),
+            Region::Convex(v) | Region::Simple(v) => Aabb::from_points(v.iter().copied()),
+        }
+    }
+}
+
+/// Triangles of the counter-clockwise simple polygon `v` by ear clipping; `None` when
+/// rounding leaves no ear to clip.
+fn triangulate(v: &[Point]) -> Option<Vec<[Point; 3]>> {
+    let mut left: Vec<Point> = v.to_vec();
+    let mut triangles = Vec::with_capacity(v.len().saturating_sub(2));
+    while left.len() > 3 {
+        let n = left.len();
+        let corner = |i: usize| (left[(i + n - 1) % n], left[i], left[(i + 1) % n]);
+        // A vertex on a straight edge bounds nothing (a simple polygon has no spikes).
+        if let Some(straight) = (0..n).find(|&i| {
+            let (a, b, c) = corner(i);
+            cross(b - a, c - b) == 0.0
+        }) {
+            left.remove(straight);
+            continue;
+        }
+        let ear = (0..n).find(|&i| {
+            let (a, b, c) = corner(i);
+            cross(b - a, c - b) > 0.0
+                && left
+                    .iter()
+                    .all(|p| *p == a || *p == b || *p == c || !convex_contains(&[a, b, c], p))
+        })?;
+        triangles.push([left[(ear + n - 1) % n], left[ear], left[(ear + 1) % n]]);
+        left.remove(ear);
+    }
+    if signed_area(&left) > 0.0 {
+        triangles.push([left[0], left[1], left[2]]);
+    }
+    Some(triangles)
 }
 
 fn closed_polyline(vertices: &[Point]) -> SharedShape {
