@@ -155,31 +155,40 @@ impl<'s> ValidityChecker<'s> {
             .fold(self.chunks[0], |all, chunk| all.merged(chunk));
         let margin = bounds_margin(&self.scene.workspace, &curve, required)?.min(cutoff);
         let query = curve.loosened(required + margin);
-        // Nearest boxes first: the margin shrinks early, and farther pieces are then skipped.
+        if margin <= 0.0 {
+            // A plain state check: any order will do, and the first collision ends it.
+            let leaves = self
+                .bvh
+                .intersect_aabb(&query)
+                .map(|leaf| (0.0, leaf as usize));
+            return self.margin_among(leaves, required, margin);
+        }
+        // A margin query: nearest boxes first, so that the margin shrinks early and the
+        // farther pieces are skipped.
         let mut candidates = std::mem::take(&mut self.candidates);
         candidates.clear();
         candidates.extend(self.bvh.intersect_aabb(&query).map(|leaf| {
-            (
-                box_distance(&curve, self.pieces[leaf as usize].aabb()),
-                leaf as usize,
-            )
+            let leaf = leaf as usize;
+            (box_distance(&curve, self.pieces[leaf].aabb()), leaf)
         }));
         candidates.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        let result = self.margin_among(&candidates, required, margin);
+        let result = self.margin_among(candidates.iter().copied(), required, margin);
         self.candidates = candidates;
         result
     }
 
-    /// The margin left by the `candidates` (box distance, piece), sorted by box distance.
+    /// The margin left by the `pieces`, given as (a lower bound on their distance from the
+    /// curve, piece) in increasing order of the bound.
     fn margin_among(
         &self,
-        candidates: &[(f64, usize)],
+        pieces: impl Iterator<Item = (f64, usize)>,
         required: f64,
         mut margin: f64,
     ) -> Result<f64, Invalidity> {
         let last = self.world.len() - 1;
-        for &(box_gap, piece) in candidates {
-            if box_gap > required + margin {
+        for (gap, piece) in pieces {
+            // This piece and every later one are too far to matter.
+            if gap > required + margin {
                 break;
             }
             let obstacle = &self.pieces[piece];
