@@ -49,7 +49,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let recheck = if planned.solved() {
             log.solution(
                 &ConfigSpace::new(&scene),
-                &planned.plan.path,
+                &planned.raw,
                 &planned.path,
                 scene.planner.resolution,
             );

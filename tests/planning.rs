@@ -157,8 +157,15 @@ fn two_stage_and_the_energy_pass_lower_the_deformation_of_valid_paths() {
             let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, seed);
             let mut path = Algorithm::RrtConnect.solve(&mut query, &termination).path;
             let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-            shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS);
-            let lowered = deformation.lower_energy(&space, &mut checker, &path);
+            shortcut(
+                &mut checker,
+                &mut path,
+                &mut rng,
+                SHORTCUT_ATTEMPTS,
+                &Termination::none(),
+            );
+            let lowered =
+                deformation.lower_energy(&space, &mut checker, &path, &Termination::none());
             recheck(&scene, &lowered)
                 .unwrap_or_else(|e| panic!("{} energy pass seed {seed}: {e}", scene.name));
             let (before, after) = (
@@ -273,4 +280,45 @@ fn prm_roadmap_serves_a_second_query() {
         plan.stats.iterations
     );
     assert!(roadmap.size() >= size + 2);
+}
+
+/// Two-stage's deformation pass counts against the time limit: when the limit falls in
+/// the middle of it, the planner returns the (valid) trajectory as searched, on time.
+/// Its search path is kept apart from the final path.
+#[test]
+fn two_stage_returns_within_its_time_limit_and_keeps_its_search_path() {
+    use beamplan::planning::{Algorithm, PlanRequest, plan_scene};
+    // strong-bend: the search takes tens of milliseconds, the pass seconds.
+    let scene = shipped_named("strong-bend");
+    let request = PlanRequest {
+        algorithm: Algorithm::TwoStage,
+        time_limit: 0.5,
+        ..PlanRequest::for_scene(&scene)
+    };
+    let started = std::time::Instant::now();
+    let cut = plan_scene(&scene, &request, None).unwrap();
+    let elapsed = started.elapsed().as_secs_f64();
+    assert!(cut.solved());
+    assert!(elapsed < 0.5 + 0.25, "two-stage took {elapsed} s for 0.5 s");
+    recheck(&scene, &cut.path).unwrap();
+
+    let full = plan_scene(
+        &scene,
+        &PlanRequest {
+            time_limit: 30.0,
+            ..request
+        },
+        None,
+    )
+    .unwrap();
+    assert!(full.solved());
+    recheck(&scene, &full.path).unwrap();
+    recheck(&scene, &full.raw).unwrap();
+    assert_ne!(full.raw, full.path, "the search path was not kept");
+    assert!(
+        full.energy < cut.energy,
+        "{} vs {}",
+        full.energy,
+        cut.energy
+    );
 }

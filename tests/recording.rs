@@ -42,7 +42,7 @@ fn record(scene_name: &str, planner: &str) -> (BTreeMap<String, Logged>, usize) 
     assert!(planned.solved());
     log.solution(
         &ConfigSpace::new(&scene),
-        &planned.plan.path,
+        &planned.raw,
         &planned.path,
         scene.planner.resolution,
     );

@@ -130,6 +130,7 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     let observer: Option<&mut dyn SearchObserver> = if recorded { Some(&mut search) } else { None };
     let Planned {
         plan,
+        raw,
         path,
         length,
         energy,
@@ -138,7 +139,7 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     let solved = plan.outcome == Outcome::Solved;
     if solved && recorded {
         let space = ConfigSpace::new(scene);
-        log.solution(&space, &plan.path, &path, scene.planner.resolution);
+        log.solution(&space, &raw, &path, scene.planner.resolution);
     }
     // The recording is finished before the outcome is reported, so a failure to write it
     // is reported (exit 2) instead of a success with a missing file.
@@ -162,7 +163,7 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
         graph_size: plan.stats.graph_size,
         path_length: length,
         energy,
-        raw_waypoints: plan.path.iter().map(|q| q.to_array()).collect(),
+        raw_waypoints: raw.iter().map(|q| q.to_array()).collect(),
     };
     if let Some(file) = &args.json {
         let mut text = serde_json::to_vec_pretty(&report).map_err(std::io::Error::from)?;
@@ -191,7 +192,7 @@ fn report_outcome(
     match outcome {
         Outcome::Solved => {
             println!(
-                "{}: solved by {} (seed {}) in {:.3} s: {} waypoints ({} before shortcutting), length {:.4}, energy {:.4}; {} iterations, {} states and {} motions checked, graph of {}",
+                "{}: solved by {} (seed {}) in {:.3} s: {} waypoints ({} as the search found them), length {:.4}, energy {:.4}; {} iterations, {} states and {} motions checked, graph of {}",
                 scene.name,
                 algorithm.name(),
                 report.seed,

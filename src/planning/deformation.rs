@@ -2,8 +2,9 @@
 //! dynamic programming over a (delta, phi) lattice at each step of the trajectory, for
 //! the least curvature energy along the way, with every state and motion valid.
 
-use super::{StateSpace, Validity};
+use super::{StateSpace, Termination, Validity};
 use crate::beam::Beam;
+use crate::placement::densify;
 use crate::scene::{Config, Interval};
 
 /// Lattice values per axis of (delta, phi).
@@ -21,7 +22,8 @@ struct Candidate {
 /// the clamped end's motion, the start and the goal. Each step may keep the path's own
 /// deformation or move to a lattice value next to the previous one; only valid states
 /// and motions are used, and the path's own deformations are always a valid choice, so the
-/// result is never worse than the input (by this energy) and never collides.
+/// result is never worse than the input (by this energy) and never collides. When
+/// `termination`'s time runs out first, `path` is returned as it is.
 pub fn lower_energy(
     space: &impl StateSpace,
     validity: &mut impl Validity,
@@ -29,11 +31,12 @@ pub fn lower_energy(
     path: &[Config],
     ranges: (Interval, Interval),
     spacing: f64,
+    termination: &Termination,
 ) -> Vec<Config> {
     if path.len() < 2 {
         return path.to_vec();
     }
-    let steps = resample(space, path, spacing);
+    let steps = densify(space, path, spacing);
     let energy = |q: &Config| {
         beam.shape(q.delta, q.phi)
             .map_or(f64::INFINITY, |s| s.curvature_energy())
@@ -48,6 +51,9 @@ pub fn lower_energy(
     let last = steps.len() - 1;
     let mut layers: Vec<Vec<Candidate>> = Vec::with_capacity(steps.len());
     for (k, own) in steps.iter().enumerate() {
+        if termination.out_of_time() {
+            return path.to_vec();
+        }
         let mut layer = vec![Candidate {
             q: *own,
             energy: energy(own),
@@ -78,6 +84,9 @@ pub fn lower_energy(
     best[0] = vec![0.0];
     from[0] = vec![0];
     for k in 1..steps.len() {
+        if termination.out_of_time() {
+            return path.to_vec();
+        }
         best[k] = vec![f64::INFINITY; layers[k].len()];
         from[k] = vec![usize::MAX; layers[k].len()];
         for (b, cb) in layers[k].iter().enumerate() {
@@ -109,14 +118,4 @@ pub fn lower_energy(
     }
     chosen.reverse();
     chosen
-}
-
-/// The path with every motion split into pieces at most `spacing` long.
-fn resample(space: &impl StateSpace, path: &[Config], spacing: f64) -> Vec<Config> {
-    let mut out = vec![path[0]];
-    for w in path.windows(2) {
-        let n = (space.distance(&w[0], &w[1]) / spacing).ceil().max(1.0) as usize;
-        out.extend((1..=n).map(|i| space.interpolate(&w[0], &w[1], i as f64 / n as f64)));
-    }
-    out
 }

@@ -129,10 +129,14 @@ impl Termination {
     pub fn stops_at_first_solution(&self) -> bool {
         self.first_solution
     }
+    /// Whether the deadline, if any, has passed.
+    pub fn out_of_time(&self) -> bool {
+        self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
     /// Whether to stop before iteration number `iteration` (0-based).
     pub fn reached(&self, iteration: u64) -> bool {
-        self.max_iterations.is_some_and(|n| iteration >= n)
-            || self.deadline.is_some_and(|d| Instant::now() >= d)
+        self.max_iterations.is_some_and(|n| iteration >= n) || self.out_of_time()
     }
 }
 
@@ -163,6 +167,9 @@ pub struct Plan {
     pub outcome: Outcome,
     pub path: Vec<Config>,
     pub stats: Stats,
+    /// The search's own path when the planner post-processed it (two-stage); `None` when
+    /// `path` is the search's path.
+    pub search_path: Option<Vec<Config>>,
 }
 
 /// What choosing deformations along a trajectory needs (the two-stage planner and the
@@ -188,12 +195,14 @@ impl Deformation {
         })
     }
 
-    /// [`lower_energy`] on `path`.
+    /// [`lower_energy`] on `path`, given up (returning `path`) if `termination`'s time
+    /// runs out first.
     pub fn lower_energy(
         &self,
         space: &impl StateSpace,
         validity: &mut impl Validity,
         path: &[Config],
+        termination: &Termination,
     ) -> Vec<Config> {
         lower_energy(
             space,
@@ -202,6 +211,7 @@ impl Deformation {
             path,
             (self.delta, self.phi),
             self.spacing,
+            termination,
         )
     }
 }
@@ -257,6 +267,7 @@ impl Plan {
                 graph_size,
                 ..Stats::default()
             },
+            search_path: None,
         }
     }
 }
@@ -404,6 +415,7 @@ impl Algorithm {
                 outcome,
                 path: Vec::new(),
                 stats: Stats::default(),
+                search_path: None,
             },
             Ok(()) => match self {
                 Algorithm::Prm => Prm::new().solve(query, termination),
@@ -413,13 +425,17 @@ impl Algorithm {
                 Algorithm::TwoStage => {
                     let mut plan = rrt::solve(query, termination, true);
                     if let (Outcome::Solved, Some(d)) = (&plan.outcome, query.deformation) {
+                        let search = plan.path.clone();
                         shortcut(
                             query.validity,
                             &mut plan.path,
                             &mut query.rng,
                             SHORTCUT_ATTEMPTS,
+                            termination,
                         );
-                        plan.path = d.lower_energy(query.space, query.validity, &plan.path);
+                        plan.path =
+                            d.lower_energy(query.space, query.validity, &plan.path, termination);
+                        plan.search_path = Some(search);
                     }
                     plan
                 }

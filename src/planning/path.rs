@@ -3,7 +3,7 @@
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-use super::{StateSpace, Validity};
+use super::{StateSpace, Termination, Validity};
 use crate::beam::Beam;
 use crate::scene::Config;
 
@@ -36,15 +36,17 @@ pub fn path_energy(space: &impl StateSpace, beam: &Beam, path: &[Config], step: 
 
 /// Random shortcutting: `attempts` times, pick two waypoints and, when the direct motion
 /// between them is valid, drop those in between. Every motion of the result is valid;
-/// the result depends only on the path and the random stream.
+/// the result depends only on the path and the random stream, unless `termination`'s
+/// time runs out first (then the attempts stop there).
 pub fn shortcut(
     validity: &mut impl Validity,
     path: &mut Vec<Config>,
     rng: &mut ChaCha8Rng,
     attempts: usize,
+    termination: &Termination,
 ) {
     for _ in 0..attempts {
-        if path.len() < 3 {
+        if path.len() < 3 || termination.out_of_time() {
             return;
         }
         let i = rng.random_range(0..path.len() - 2);

@@ -45,8 +45,10 @@ impl PlanRequest {
 /// A run's result.
 #[derive(Debug, Clone)]
 pub struct Planned {
-    /// The planner's outcome, statistics and path before post-processing.
+    /// The planner's outcome, statistics and path.
     pub plan: Plan,
+    /// The search's path, before any post-processing (empty unless solved).
+    pub raw: Vec<Config>,
     /// The path after post-processing (empty unless solved).
     pub path: Vec<Config>,
     /// Configuration distance along `path`.
@@ -95,19 +97,26 @@ pub fn plan_scene(
     }
     let plan = request.algorithm.solve(&mut query, &termination);
     let mut path = plan.path.clone();
-    // Two-stage shortcuts and lowers the energy itself.
+    // Post-processing is not the planner's: the time limit does not cut it short, so the
+    // result stays the same at any machine load. Two-stage shortcuts and lowers the
+    // energy itself, within its limit.
+    let after = Termination::none();
     if request.algorithm != Algorithm::TwoStage {
         let energy_objective =
             request.algorithm == Algorithm::RrtStar && request.objective != Objective::PathLength;
         if !energy_objective {
             let mut rng = ChaCha8Rng::seed_from_u64(request.seed ^ 0x5eed_5407);
-            shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS);
+            shortcut(&mut checker, &mut path, &mut rng, SHORTCUT_ATTEMPTS, &after);
         }
         if request.lower_energy {
-            path = deformation.lower_energy(&space, &mut checker, &path);
+            path = deformation.lower_energy(&space, &mut checker, &path, &after);
         }
     }
     Ok(Planned {
+        raw: plan
+            .search_path
+            .clone()
+            .unwrap_or_else(|| plan.path.clone()),
         length: path_length(&space, &path),
         energy: path_energy(&space, &deformation.beam, &path, scene.planner.resolution),
         plan,
