@@ -43,9 +43,18 @@ const OBSTACLE: [u8; 4] = [120, 120, 130, 255];
 const START: [u8; 4] = [40, 160, 70, 255];
 const GOAL: [u8; 4] = [200, 60, 50, 255];
 const SEARCH: [u8; 4] = [90, 130, 200, 140];
-const RAW: [u8; 4] = [230, 150, 40, 160];
+const RAW: [u8; 4] = [230, 150, 40, 110];
 const SOLUTION: [u8; 4] = [30, 30, 30, 255];
 const FREE_END: [u8; 4] = [150, 60, 170, 255];
+
+/// Draw order, back to front: what matters most is drawn last.
+mod layer {
+    pub const RAW: f32 = 20.0;
+    pub const SCENE: f32 = 30.0;
+    pub const TRACES: f32 = 40.0;
+    pub const ENDS: f32 = 50.0;
+    pub const CURVE: f32 = 60.0;
+}
 
 /// Steps the solution's animation has at most.
 const MAX_STEPS: f64 = 400.0;
@@ -63,7 +72,8 @@ pub struct PlanLog<'r> {
     stream: &'r RecordingStream,
     beam: Beam,
     samples: usize,
-    /// Drawn width of the object: its radius, or a hairline for a zero radius.
+    /// Drawn width of curves: a fixed on-screen width, since the object's own radius is
+    /// usually below a pixel at the scene's scale.
     width: Radius,
 }
 
@@ -71,16 +81,11 @@ impl<'r> PlanLog<'r> {
     /// # Errors
     /// When the scene's object cannot form shapes (a loaded scene always can).
     pub fn new(stream: &'r RecordingStream, scene: &Scene) -> Result<PlanLog<'r>, ShapeError> {
-        let radius = scene.object.radius as f32;
         Ok(PlanLog {
             stream,
             beam: scene.object.beam()?,
             samples: scene.object.samples.max(32),
-            width: if radius > 0.0 {
-                Radius::new_scene_units(radius)
-            } else {
-                Radius::new_ui_points(1.5)
-            },
+            width: Radius::new_ui_points(2.0),
         })
     }
 
@@ -135,6 +140,8 @@ impl<'r> PlanLog<'r> {
             entity::OBSTACLES,
             &LineStrips2D::new(outlines)
                 .with_colors([OBSTACLE])
+                .with_draw_order(layer::SCENE)
+                .with_show_labels(false)
                 .with_radii([Radius::new_ui_points(2.0)])
                 .with_labels(
                     scene
@@ -152,7 +159,8 @@ impl<'r> PlanLog<'r> {
                 path,
                 &LineStrips2D::new([self.curve(q)])
                     .with_colors([color])
-                    .with_radii([self.width]),
+                    .with_radii([self.width])
+                    .with_draw_order(layer::ENDS),
             )
             .ok();
         }
@@ -196,12 +204,18 @@ impl<'r> PlanLog<'r> {
             format!("{}/traces", entity::RAW),
             &LineStrips2D::new([raw_clamped, raw_free])
                 .with_colors([RAW])
-                .with_labels(["raw clamped end", "raw free end"]),
+                .with_radii([Radius::new_ui_points(1.0)])
+                .with_draw_order(layer::RAW)
+                .with_labels(["raw clamped end", "raw free end"])
+                .with_show_labels(false),
         )
         .ok();
         s.log_static(
             format!("{}/waypoints", entity::RAW),
-            &LineStrips2D::new(raw.iter().map(|q| self.curve(q))).with_colors([RAW]),
+            &LineStrips2D::new(raw.iter().map(|q| self.curve(q)))
+                .with_colors([RAW])
+                .with_radii([Radius::new_ui_points(0.5)])
+                .with_draw_order(layer::RAW),
         )
         .ok();
         let (dense, curves, clamped, free) = traces(path);
@@ -209,7 +223,9 @@ impl<'r> PlanLog<'r> {
             entity::TRACES,
             &LineStrips2D::new([clamped, free])
                 .with_colors([SOLUTION, FREE_END])
-                .with_labels(["clamped end", "free end"]),
+                .with_draw_order(layer::TRACES)
+                .with_labels(["clamped end", "free end"])
+                .with_show_labels(false),
         )
         .ok();
         for (step, (q, curve)) in dense.iter().zip(curves).enumerate() {
@@ -223,7 +239,8 @@ impl<'r> PlanLog<'r> {
                     entity::ENDS,
                     &Points2D::new([first, last])
                         .with_colors([SOLUTION, FREE_END])
-                        .with_radii([Radius::new_ui_points(4.0)]),
+                        .with_radii([Radius::new_ui_points(4.0)])
+                        .with_draw_order(layer::CURVE),
                 )
                 .ok();
             }
@@ -231,7 +248,8 @@ impl<'r> PlanLog<'r> {
                 entity::CURVE,
                 &LineStrips2D::new([curve])
                     .with_colors([SOLUTION])
-                    .with_radii([self.width]),
+                    .with_radii([self.width])
+                    .with_draw_order(layer::CURVE),
             )
             .ok();
             if energy.is_finite() {
