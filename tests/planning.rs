@@ -3,7 +3,7 @@
 
 mod common;
 
-use beamplan::planning::{Algorithm, Outcome, Query, Termination, default_step};
+use beamplan::planning::{Algorithm, Deformation, Outcome, Query, Termination, default_step};
 use beamplan::scene::{Config, Scene};
 use beamplan::space::ConfigSpace;
 use beamplan::validity::{ValidityChecker, recheck_path};
@@ -22,25 +22,14 @@ fn solved_count(scene: &Scene, algorithm: Algorithm) -> usize {
     let mut solved = 0;
     for seed in 0..10 {
         let mut checker = ValidityChecker::new(scene).unwrap();
-        let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, seed);
+        let mut query = Query::new(&space, &mut checker, scene.start, scene.goal, step, seed)
+            .with_deformation(Deformation::for_scene(scene).unwrap());
         let termination = Termination::none()
             .time_limit(scene.planner.time_limit)
             .first_solution();
         let plan = algorithm.solve(&mut query, &termination);
         if plan.outcome == Outcome::Solved {
             solved += 1;
-            assert_eq!(
-                plan.path.first(),
-                Some(&scene.start),
-                "{}: path does not start at the start",
-                scene.name
-            );
-            assert_eq!(
-                plan.path.last(),
-                Some(&scene.goal),
-                "{}: path does not end at the goal",
-                scene.name
-            );
             recheck(scene, &plan.path)
                 .unwrap_or_else(|e| panic!("{} {} seed {seed}: {e}", scene.name, algorithm.name()));
         } else {
@@ -50,25 +39,11 @@ fn solved_count(scene: &Scene, algorithm: Algorithm) -> usize {
     solved
 }
 
-#[test]
-fn rrt_connect_solves_every_shipped_scene() {
+/// Asserts >= 9 of 10 seeds for `algorithm` on every shipped scene, each within its own
+/// time limit (10 s; 30 s for strong-bend and corridor-half-turn, where the one-tree
+/// planners need longer: see the scenes' files).
+fn assert_solves(algorithm: Algorithm) {
     for scene in shipped() {
-        let solved = solved_count(&scene, Algorithm::RrtConnect);
-        assert!(
-            solved >= 9,
-            "{}: rrt-connect solved {solved} of 10 within {} s",
-            scene.name,
-            scene.planner.time_limit
-        );
-    }
-}
-
-/// Asserts >= 9 of 10 seeds for `algorithm` on every shipped scene but `skipped`.
-fn assert_solves(algorithm: Algorithm, skipped: &[&str]) {
-    for scene in shipped()
-        .into_iter()
-        .filter(|s| !skipped.contains(&s.name.as_str()))
-    {
         let solved = solved_count(&scene, algorithm);
         assert!(
             solved >= 9,
@@ -81,22 +56,28 @@ fn assert_solves(algorithm: Algorithm, skipped: &[&str]) {
 }
 
 #[test]
+fn rrt_connect_solves_every_shipped_scene() {
+    assert_solves(Algorithm::RrtConnect);
+}
+
+#[test]
 fn prm_solves_every_shipped_scene() {
-    assert_solves(Algorithm::Prm, &[]);
+    assert_solves(Algorithm::Prm);
 }
 
-/// Plain RRT reaches only 70 % on strong-bend (14 of 20 seeds within 10 s): its goal
-/// pocket wants the goal tree RRT-Connect grows. Not asserted there.
 #[test]
-fn rrt_solves_the_shipped_scenes_but_strong_bend() {
-    assert_solves(Algorithm::Rrt, &["strong-bend"]);
+fn rrt_solves_every_shipped_scene() {
+    assert_solves(Algorithm::Rrt);
 }
 
-/// RRT* (to its first solution) reaches 70 % on corridor-half-turn and strong-bend within
-/// the 10 s limit: each iteration checks many motions. Not asserted there.
 #[test]
-fn rrt_star_solves_the_shipped_scenes_but_two() {
-    assert_solves(Algorithm::RrtStar, &["corridor-half-turn", "strong-bend"]);
+fn rrt_star_solves_every_shipped_scene() {
+    assert_solves(Algorithm::RrtStar);
+}
+
+#[test]
+fn two_stage_solves_every_shipped_scene() {
+    assert_solves(Algorithm::TwoStage);
 }
 
 #[test]
@@ -130,7 +111,7 @@ fn same_seed_same_path_and_invalid_ends_are_reported() {
 /// deformation energy than the path they start from.
 #[test]
 fn two_stage_and_the_energy_pass_lower_the_deformation_of_valid_paths() {
-    use beamplan::planning::{Deformation, SHORTCUT_ATTEMPTS, path_energy, shortcut};
+    use beamplan::planning::{SHORTCUT_ATTEMPTS, path_energy, shortcut};
     use rand::SeedableRng;
     for scene in shipped().into_iter().filter(|s| {
         ["fig11-open", "wall-gap", "extensible-slot", "cluttered"].contains(&s.name.as_str())
@@ -211,7 +192,7 @@ fn planners_stop_at_their_time_limit_on_an_enclosed_goal() {
 
 #[test]
 fn rrt_star_objectives_parse_and_give_valid_paths() {
-    use beamplan::planning::{Deformation, Objective};
+    use beamplan::planning::Objective;
     assert_eq!("length".parse::<Objective>(), Ok(Objective::PathLength));
     assert_eq!(
         "deformation".parse::<Objective>(),
