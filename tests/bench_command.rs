@@ -171,6 +171,10 @@ fn bench_rejects_bad_input_with_status_2() {
         (vec!["bench", open, "--runs", "0"], "0"),
         (vec!["bench", open, "--time-limit", "-2"], "--time-limit"),
         (vec!["bench", "missing.toml"], "missing.toml"),
+        (
+            vec!["bench", open, "--csv", "no/such/dir/runs.csv"],
+            "no/such/dir",
+        ),
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_beamplan"))
             .args(&args)

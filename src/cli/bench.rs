@@ -269,6 +269,16 @@ pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
         .iter()
         .map(|p| Scene::load(p))
         .collect::<Result<Vec<_>, _>>()?;
+    // A long benchmark should not end in an unwritable output: check the directories now.
+    for path in args.csv.iter().chain(&args.json) {
+        let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
+        if dir.is_some_and(|d| !d.is_dir()) {
+            return Err(CliError::Write(
+                path.clone(),
+                std::io::Error::new(std::io::ErrorKind::NotFound, "its directory does not exist"),
+            ));
+        }
+    }
     let planners = args
         .planners
         .clone()
