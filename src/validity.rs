@@ -192,17 +192,22 @@ impl<'s> ValidityChecker<'s> {
                 break;
             }
             let obstacle = &self.pieces[piece];
-            // Pieces farther than this can neither collide nor lower the margin.
-            let near = obstacle.aabb().loosened(required + margin);
+            let bounds = obstacle.aabb();
+            let near = bounds.loosened(required + margin);
             let mut closest = f64::INFINITY;
             for (c, chunk) in self.chunks.iter().enumerate() {
+                // Parts of the curve farther than what could lower the margin, or than the
+                // closest so far, cannot change the outcome.
                 if !chunk.intersects(&near) {
                     continue;
                 }
                 let first = c * CHUNK;
                 for i in first..(first + CHUNK).min(last) {
-                    closest = closest
-                        .min(obstacle.distance_to_segment(&self.world[i], &self.world[i + 1]));
+                    let (a, b) = (&self.world[i], &self.world[i + 1]);
+                    if segment_box_gap(a, b, bounds) > closest.min(required + margin) {
+                        continue;
+                    }
+                    closest = closest.min(obstacle.distance_to_segment(a, b));
                 }
             }
             if closest <= required {
@@ -365,6 +370,19 @@ fn bounds_margin(w: &Workspace, curve: &Aabb, required: f64) -> Result<f64, Inva
             required,
         })
     }
+}
+
+/// Euclidean distance between the box around the segment `ab` and `piece` (a lower bound on
+/// the segment's distance to anything inside `piece`).
+#[inline]
+fn segment_box_gap(a: &Point, b: &Point, piece: &Aabb) -> f64 {
+    let dx = (a.x.min(b.x) - piece.maxs.x)
+        .max(piece.mins.x - a.x.max(b.x))
+        .max(0.0);
+    let dy = (a.y.min(b.y) - piece.maxs.y)
+        .max(piece.mins.y - a.y.max(b.y))
+        .max(0.0);
+    dx.hypot(dy)
 }
 
 /// Euclidean distance between two boxes (0 when they overlap): no point of one is nearer
