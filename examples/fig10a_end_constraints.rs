@@ -14,7 +14,7 @@
 use std::path::PathBuf;
 
 use beamplan::beam::{Beam, BeamModel, Spacing};
-use beamplan::recording::Recording;
+use beamplan::recording::{Recording, how_to_open};
 
 const DELTAS: [f64; 5] = [-0.4, -0.2, 0.0, 0.2, 0.4];
 const PHIS: [f64; 5] = [-1.0, -0.5, 0.0, 0.7, 1.4];
@@ -53,10 +53,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     recording.finish()?;
-    println!(
-        "recording: {} (open with `rerun {}`)",
-        path.display(),
-        path.display()
-    );
+    println!("{}", how_to_open(&path));
     Ok(())
 }

@@ -13,7 +13,7 @@
 use std::path::{Path, PathBuf};
 
 use beamplan::placement::world_curve;
-use beamplan::recording::{PlanLog, Recording};
+use beamplan::recording::{PlanLog, Recording, how_to_open};
 use beamplan::scene::Scene;
 use beamplan::space::ConfigSpace;
 use beamplan::validity::ValidityChecker;
@@ -81,10 +81,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         scene.planner.resolution,
     );
     recording.finish()?;
-    println!(
-        "recording: {} (open with `rerun {}`)",
-        path.display(),
-        path.display()
-    );
+    println!("{}", how_to_open(&path));
     Ok(())
 }

@@ -11,7 +11,7 @@
 use std::path::PathBuf;
 
 use beamplan::planning::{Algorithm, PlanRequest, plan_scene};
-use beamplan::recording::{PlanLog, Recording};
+use beamplan::recording::{PlanLog, Recording, how_to_open};
 use beamplan::scene::Scene;
 use beamplan::space::ConfigSpace;
 use beamplan::validity::recheck_path;
@@ -69,12 +69,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             recheck
         );
         recording.finish()?;
-        println!(
-            "{:>12} recording: {} (open with `rerun {}`)",
-            "",
-            file.display(),
-            file.display()
-        );
+        println!("{:>12} {}", "", how_to_open(&file));
     }
     Ok(())
 }

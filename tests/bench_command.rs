@@ -3,15 +3,9 @@
 
 mod common;
 
+use common::command::scratch;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 /// Two tiny scenes: an empty field and one post between start and goal.
 fn tiny_scenes(dir: &Path) -> [PathBuf; 2] {

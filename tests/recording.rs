@@ -4,12 +4,13 @@
 mod common;
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use beamplan::planning::{PlanRequest, plan_scene};
 use beamplan::recording::{PlanLog, entity};
 use beamplan::space::ConfigSpace;
+use common::command::{beamplan_in, scratch};
 use common::scenes::shipped_named;
 use rerun::log::{Chunk, LogMsg};
 
@@ -143,25 +144,6 @@ fn observing_a_search_does_not_change_its_path() {
     }
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn beamplan(dir: &Path, args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_beamplan"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
-
 fn scene_path(name: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("scenes")
@@ -177,7 +159,7 @@ fn starts_like_a_recording(path: &Path) -> bool {
 #[test]
 fn plan_rrd_writes_a_recording_and_says_how_to_open_it() {
     let dir = scratch("plan_rrd");
-    let (code, err) = beamplan(
+    let (code, err) = beamplan_in(
         &dir,
         &[
             "plan",
@@ -196,16 +178,16 @@ fn plan_rrd_writes_a_recording_and_says_how_to_open_it() {
 #[test]
 fn beamplan_without_arguments_records_the_default_scene_but_never_over_another_file() {
     let dir = scratch("no_arguments");
-    let (code, err) = beamplan(&dir, &[]);
+    let (code, err) = beamplan_in(&dir, &[]);
     assert_eq!(code, 0, "{err}");
     let rrd = dir.join("beamplan-wall-gap.rrd");
     assert!(starts_like_a_recording(&rrd), "{err}");
     assert!(err.contains("rerun beamplan-wall-gap.rrd"), "{err}");
     // A second run replaces its own recording.
-    assert_eq!(beamplan(&dir, &[]).0, 0);
+    assert_eq!(beamplan_in(&dir, &[]).0, 0);
     // A file of that name that is not a recording is left alone.
     std::fs::write(&rrd, "my notes").unwrap();
-    let (code, err) = beamplan(&dir, &[]);
+    let (code, err) = beamplan_in(&dir, &[]);
     assert_eq!(code, 2);
     assert!(err.contains("not a Rerun recording"), "{err}");
     assert_eq!(std::fs::read_to_string(&rrd).unwrap(), "my notes");
@@ -223,7 +205,7 @@ fn recordings_and_path_files_survive_failed_and_interrupted_runs() {
         assert_eq!(std::fs::read_to_string(&json).unwrap(), "earlier path");
     };
     // Bad input: nothing is written.
-    let (code, _) = beamplan(
+    let (code, _) = beamplan_in(
         &dir,
         &[
             "plan",
@@ -239,7 +221,7 @@ fn recordings_and_path_files_survive_failed_and_interrupted_runs() {
     assert_eq!(code, 2);
     unchanged();
     // A viewer address that is not one: a typed error, nothing written.
-    let (code, err) = beamplan(
+    let (code, err) = beamplan_in(
         &dir,
         &[
             "plan",

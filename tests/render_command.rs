@@ -2,11 +2,11 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
 use beamplan::planning::{PlanRequest, plan_scene};
 use beamplan::svg::{Style, render};
+use common::command::{beamplan_in, scratch};
 use common::scenes::shipped;
 
 /// Checks that `svg` is well-formed XML as this renderer writes it: one root `svg`
@@ -104,32 +104,16 @@ fn the_checker_rejects_malformed_svg() {
     assert!(well_formed("<svg a=\"1\"><title>R&amp;D</title></svg>\n").is_ok());
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn beamplan(dir: &Path, args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_beamplan"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
-
 #[test]
 fn render_draws_a_planned_path_file_and_rejects_bad_ones() {
     let dir = scratch("render");
     let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/wall-gap.toml");
     let scene = scene.to_str().unwrap();
-    assert_eq!(beamplan(&dir, &["plan", scene, "--json", "path.json"]).0, 0);
-    let (code, err) = beamplan(
+    assert_eq!(
+        beamplan_in(&dir, &["plan", scene, "--json", "path.json"]).0,
+        0
+    );
+    let (code, err) = beamplan_in(
         &dir,
         &["render", scene, "--path", "path.json", "--svg", "out.svg"],
     );
@@ -149,7 +133,7 @@ fn render_draws_a_planned_path_file_and_rejects_bad_ones() {
         ("impossible.json", "waypoint 0"),
         ("missing.json", "missing.json"),
     ] {
-        let (code, err) = beamplan(&dir, &["render", scene, "--path", file, "--svg", "out.svg"]);
+        let (code, err) = beamplan_in(&dir, &["render", scene, "--path", file, "--svg", "out.svg"]);
         assert_eq!(code, 2, "{file}: {err}");
         assert!(err.contains(needle), "{file}: {err}");
         // The earlier picture is untouched.

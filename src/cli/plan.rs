@@ -9,7 +9,7 @@ use crate::beam::BeamModel;
 use crate::planning::{
     Algorithm, Objective, Outcome, PlanRequest, Planned, SearchObserver, plan_scene,
 };
-use crate::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording};
+use crate::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
 use crate::scene::{Problem, Scene};
 use crate::space::ConfigSpace;
 
@@ -172,11 +172,7 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     }
     let code = report_outcome(scene, &plan.outcome, algorithm, &report, time_limit);
     if let Some(file) = recorded_file {
-        eprintln!(
-            "recording: {} (open it with `rerun {}`)",
-            file.display(),
-            file.display()
-        );
+        eprintln!("{}", how_to_open(&file));
     }
     Ok(code)
 }

@@ -144,6 +144,15 @@ impl Recording {
     }
 }
 
+/// The line that tells a user where a recording is and how to open it.
+pub fn how_to_open(path: &Path) -> String {
+    format!(
+        "recording: {} (open it with `rerun {}`)",
+        path.display(),
+        path.display()
+    )
+}
+
 /// Whether `path` starts like a Rerun recording (its magic bytes).
 pub fn is_recording(path: &Path) -> bool {
     use std::io::Read;

@@ -2,6 +2,8 @@
 //! quadrature tables.
 #![allow(dead_code)]
 
+pub mod command;
+
 use beamplan::beam::Shape;
 
 /// Adaptive Simpson quadrature of `f` on `[a, b]` to absolute tolerance `tol`.
