@@ -169,7 +169,10 @@ impl<'s> ValidityChecker<'s> {
         candidates.clear();
         candidates.extend(self.bvh.intersect_aabb(&query).map(|leaf| {
             let leaf = leaf as usize;
-            (box_distance(&curve, self.pieces[leaf].aabb()), leaf)
+            (
+                box_gap_sq(&curve.mins, &curve.maxs, self.pieces[leaf].aabb()),
+                leaf,
+            )
         }));
         candidates.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         let result = self.margin_among(candidates.iter().copied(), required, margin);
@@ -177,8 +180,8 @@ impl<'s> ValidityChecker<'s> {
         result
     }
 
-    /// The margin left by the `pieces`, given as (a lower bound on their distance from the
-    /// curve, piece) in increasing order of the bound.
+    /// The margin left by the `pieces`, given as (a lower bound on their squared distance
+    /// from the curve, piece) in increasing order of the bound.
     fn margin_among(
         &self,
         pieces: impl Iterator<Item = (f64, usize)>,
@@ -186,9 +189,9 @@ impl<'s> ValidityChecker<'s> {
         mut margin: f64,
     ) -> Result<f64, Invalidity> {
         let last = self.world.len() - 1;
-        for (gap, piece) in pieces {
+        for (gap_sq, piece) in pieces {
             // This piece and every later one are too far to matter.
-            if gap > required + margin {
+            if gap_sq > (required + margin).powi(2) {
                 break;
             }
             let obstacle = &self.pieces[piece];
@@ -204,7 +207,11 @@ impl<'s> ValidityChecker<'s> {
                 let first = c * CHUNK;
                 for i in first..(first + CHUNK).min(last) {
                     let (a, b) = (&self.world[i], &self.world[i + 1]);
-                    if segment_box_gap(a, b, bounds) > closest.min(required + margin) {
+                    // A segment whose box is farther than what matters: skip its exact
+                    // distance.
+                    if box_gap_sq(&a.inf(b), &a.sup(b), bounds)
+                        > closest.min(required + margin).powi(2)
+                    {
                         continue;
                     }
                     closest = closest.min(obstacle.distance_to_segment(a, b));
@@ -372,25 +379,13 @@ fn bounds_margin(w: &Workspace, curve: &Aabb, required: f64) -> Result<f64, Inva
     }
 }
 
-/// Euclidean distance between the box around the segment `ab` and `piece` (a lower bound on
-/// the segment's distance to anything inside `piece`).
+/// Squared Euclidean distance between the box `[mins, maxs]` and `b` (0 when they overlap):
+/// no point of one is nearer the other. Squared, as the hot loop only compares it.
 #[inline]
-fn segment_box_gap(a: &Point, b: &Point, piece: &Aabb) -> f64 {
-    let dx = (a.x.min(b.x) - piece.maxs.x)
-        .max(piece.mins.x - a.x.max(b.x))
-        .max(0.0);
-    let dy = (a.y.min(b.y) - piece.maxs.y)
-        .max(piece.mins.y - a.y.max(b.y))
-        .max(0.0);
-    dx.hypot(dy)
-}
-
-/// Euclidean distance between two boxes (0 when they overlap): no point of one is nearer
-/// the other.
-fn box_distance(a: &Aabb, b: &Aabb) -> f64 {
-    let dx = (a.mins.x - b.maxs.x).max(b.mins.x - a.maxs.x).max(0.0);
-    let dy = (a.mins.y - b.maxs.y).max(b.mins.y - a.maxs.y).max(0.0);
-    dx.hypot(dy)
+fn box_gap_sq(mins: &Point, maxs: &Point, b: &Aabb) -> f64 {
+    let dx = (mins.x - b.maxs.x).max(b.mins.x - maxs.x).max(0.0);
+    let dy = (mins.y - b.maxs.y).max(b.mins.y - maxs.y).max(0.0);
+    dx * dx + dy * dy
 }
 
 /// Where a path failed an independent recheck.
