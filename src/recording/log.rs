@@ -68,13 +68,17 @@ fn xy(p: &Point) -> [f32; 2] {
 /// Logging never changes the plan: the search is observed, not steered. Rerun's `log`
 /// only fails on malformed component data, which finite coordinates cannot be; I/O errors
 /// surface when the recording is finished.
+#[derive(Clone, Copy)]
 pub struct PlanLog<'r> {
     stream: &'r RecordingStream,
     beam: Beam,
     samples: usize,
-    /// Drawn width of curves: a fixed on-screen width, since the object's own radius is
-    /// usually below a pixel at the scene's scale.
-    width: Radius,
+}
+
+/// Drawn width of curves: a fixed on-screen width, since the object's own radius is
+/// usually below a pixel at the scene's scale.
+fn curve_width() -> Radius {
+    Radius::new_ui_points(2.0)
 }
 
 impl<'r> PlanLog<'r> {
@@ -85,7 +89,6 @@ impl<'r> PlanLog<'r> {
             stream,
             beam: scene.object.beam()?,
             samples: scene.object.samples.max(32),
-            width: Radius::new_ui_points(2.0),
         })
     }
 
@@ -159,7 +162,7 @@ impl<'r> PlanLog<'r> {
                 path,
                 &LineStrips2D::new([self.curve(q)])
                     .with_colors([color])
-                    .with_radii([self.width])
+                    .with_radii([curve_width()])
                     .with_draw_order(layer::ENDS),
             )
             .ok();
@@ -169,12 +172,7 @@ impl<'r> PlanLog<'r> {
     /// An observer that logs the search on the `iteration` timeline.
     pub fn search(&self) -> SearchRecorder<'r> {
         SearchRecorder {
-            log: PlanLog {
-                stream: self.stream,
-                beam: self.beam,
-                samples: self.samples,
-                width: self.width,
-            },
+            log: *self,
             iteration: 0,
             samples: Vec::new(),
             edges: Vec::new(),
@@ -248,7 +246,7 @@ impl<'r> PlanLog<'r> {
                 entity::CURVE,
                 &LineStrips2D::new([curve])
                     .with_colors([SOLUTION])
-                    .with_radii([self.width])
+                    .with_radii([curve_width()])
                     .with_draw_order(layer::CURVE),
             )
             .ok();
@@ -262,14 +260,15 @@ impl<'r> PlanLog<'r> {
 
 /// Logs a search as it happens, in batches (a new entity per batch, so that the viewer
 /// shows everything up to the time cursor): samples, graph motions, and now and then a
-/// sampled curve. Batches grow with the graph, so a long search makes a few hundred of
-/// them, not one per iteration.
+/// sampled curve. Batches grow with what is logged (at least 32 events and an eighth of the
+/// total), so a long search makes a few dozen of them, not one per iteration.
 pub struct SearchRecorder<'r> {
     log: PlanLog<'r>,
     iteration: u64,
     samples: Vec<[f32; 2]>,
     edges: Vec<[[f32; 2]; 2]>,
     batches: usize,
+    /// Samples and edges logged so far.
     logged: usize,
     latest: Option<Config>,
 }
@@ -282,6 +281,7 @@ impl SearchRecorder<'_> {
         let s = self.log.stream;
         s.set_time_sequence(entity::ITERATION, self.iteration as i64);
         let batch = self.batches;
+        self.logged += self.samples.len() + self.edges.len();
         if !self.samples.is_empty() {
             s.log(
                 format!("{}/{batch:04}", entity::SAMPLES),
@@ -292,7 +292,6 @@ impl SearchRecorder<'_> {
             .ok();
         }
         if !self.edges.is_empty() {
-            self.logged += self.edges.len();
             s.log(
                 format!("{}/{batch:04}", entity::EDGES),
                 &LineStrips2D::new(self.edges.drain(..))
@@ -306,7 +305,7 @@ impl SearchRecorder<'_> {
                 entity::SAMPLE_SHAPE,
                 &LineStrips2D::new([self.log.curve(&q)])
                     .with_colors([SEARCH])
-                    .with_radii([self.log.width]),
+                    .with_radii([curve_width()]),
             )
             .ok();
         }

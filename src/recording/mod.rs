@@ -31,6 +31,10 @@ pub enum RecordingError {
     )]
     Create { path: PathBuf, reason: String },
     #[error(
+        "cannot start the recording stream: {0}; this is a Rerun SDK failure, please report it"
+    )]
+    Stream(String),
+    #[error(
         "cannot start the Rerun viewer: {0}; install it with `pip install rerun-sdk==0.36.3` so that `rerun` is on PATH, or use --rrd FILE"
     )]
     Spawn(String),
@@ -111,10 +115,7 @@ impl Recording {
         }
         let stream = RecordingStreamBuilder::new(APPLICATION_ID)
             .set_sinks(sinks)
-            .map_err(|e| RecordingError::Create {
-                path: file.as_ref().map(|f| f.1.clone()).unwrap_or_default(),
-                reason: e.to_string(),
-            })?;
+            .map_err(|e| RecordingError::Stream(e.to_string()))?;
         Ok(Recording { stream, file })
     }
 
