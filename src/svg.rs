@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use crate::beam::{Beam, Point, ShapeError};
+use crate::beam::{Point, ShapeError};
 use crate::placement::{densify, world_curve};
 use crate::scene::{Config, ObstacleKind, Scene};
 use crate::space::ConfigSpace;
@@ -48,7 +48,7 @@ fn points(curve: &[Point]) -> String {
 /// When a configuration of the path has no shape for the scene's object (a path planned on
 /// this scene always has).
 pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<String, ShapeError> {
-    let beam: Beam = scene.object.beam()?;
+    let beam = scene.object.beam()?;
     let (min, max) = (scene.workspace.min, scene.workspace.max);
     let (w, h) = (max.x - min.x, max.y - min.y);
     let pad = 0.03 * w.max(h);
@@ -104,6 +104,7 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
                 let _ = writeln!(
                     svg,
                     r#"<polygon points="{}"/>"#,
+                    // Polygons and rectangles: their own vertices (no circle to approximate).
                     points(&obstacle.outline(0))
                 );
             }
