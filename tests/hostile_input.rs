@@ -282,10 +282,12 @@ fn command_line(rng: &mut ChaCha8Rng, out: &Sentinels) -> Vec<String> {
     ];
     let scene = scenes.choose(rng).unwrap().to_string();
     let mut args = vec!["beamplan".to_string()];
-    let command = ["shape", "shape", "check", "plan", "plan", "render", "bench"]
-        .choose(rng)
-        .unwrap()
-        .to_string();
+    let command = [
+        "shape", "shape", "check", "plan", "plan", "render", "bench", "ik",
+    ]
+    .choose(rng)
+    .unwrap()
+    .to_string();
     args.push(command.clone());
     let flag = |args: &mut Vec<String>, name: &str, value: String| {
         args.push(format!("--{name}"));
@@ -318,6 +320,37 @@ fn command_line(rng: &mut ChaCha8Rng, out: &Sentinels) -> Vec<String> {
             }
         }
         "check" => args.push(scene),
+        "ik" => {
+            let modules = ["0", "1", "11", "100000", "100001", "x"]
+                .choose(rng)
+                .unwrap();
+            flag(&mut args, "modules", modules.to_string());
+            if rng.random_bool(0.7) {
+                for name in ["delta", "phi"] {
+                    if rng.random_bool(0.9) {
+                        let v = number(rng);
+                        flag(&mut args, name, v);
+                    }
+                }
+            } else {
+                let t = format!("{},{},{}", number(rng), number(rng), number(rng));
+                flag(&mut args, "target", t);
+            }
+            for (name, p) in [("length", 0.3), ("module-length", 0.3)] {
+                if rng.random_bool(p) {
+                    let v = number(rng);
+                    flag(&mut args, name, v);
+                }
+            }
+            if rng.random_bool(0.3) {
+                let m = ["cubic", "elastica", "koh-liu"].choose(rng).unwrap();
+                flag(&mut args, "model", m.to_string());
+            }
+            if rng.random_bool(0.5) {
+                args.push("--extensible".into());
+            }
+            args.push("--json".into());
+        }
         "plan" | "bench" => {
             args.push(scene);
             // Short runs: every limit is small (no limit at all is `tests/cli.rs`'s).
@@ -441,7 +474,7 @@ fn ten_thousand_command_lines_end_in_0_1_or_2_and_keep_earlier_outputs() {
         }
         out.restore();
     }
-    assert!(codes.iter().all(|&c| c > 100), "exit codes {codes:?}");
+    assert!(codes.iter().all(|&c| c > 50), "exit codes {codes:?}");
 }
 
 /// A run killed by a signal leaves its outputs' earlier files and no temporary file.

@@ -2,6 +2,7 @@
 
 mod bench;
 mod check;
+mod ik;
 mod path_file;
 mod plan;
 mod render;
@@ -21,6 +22,8 @@ pub enum CliError {
     Shape(#[from] crate::model::ShapeError),
     #[error("{0}: {1}")]
     ShapeFlags(String, crate::model::ShapeError),
+    #[error("{0}: {1}")]
+    Ik(String, String),
     #[error(transparent)]
     Scene(#[from] crate::scene::SceneError),
     #[error("cannot write the output: {0}")]
@@ -74,6 +77,9 @@ enum Command {
     Render(render::RenderArgs),
     /// Load a scene, describe it, and check its start and goal (exit 0 valid, 2 not).
     Check(check::CheckArgs),
+    /// Fit a chain of rigid modules onto the optimal curve: inverse kinematics of a planar
+    /// hyper-redundant robot.
+    Ik(ik::IkArgs),
 }
 
 /// The default shipped scene, built in so that `beamplan` works from any directory.
@@ -139,6 +145,7 @@ where
         Some(Command::Plan(args)) => plan::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Render(args)) => render::run(&args),
+        Some(Command::Ik(args)) => ik::run(&args),
     };
     match result {
         Ok(code) => Ended {

@@ -4,6 +4,7 @@
 //! [`ModelKind`]), touching nothing in validity or planning.
 
 mod elastica;
+mod fitting;
 mod graph;
 
 use std::fmt;
@@ -12,6 +13,7 @@ use std::str::FromStr;
 /// Why a shape could not be computed (every model's).
 pub use crate::beam::ShapeError;
 pub use elastica::ElasticaModel;
+pub use fitting::{BeamCurve, ElasticaCurve, ModelCurve};
 pub use graph::GraphModel;
 
 use crate::beam::BeamModel;
