@@ -278,6 +278,7 @@ fn command_line(rng: &mut ChaCha8Rng, out: &Sentinels) -> Vec<String> {
         "scenes/wall-gap.toml",
         "scenes/fig11-open.toml",
         "scenes/extensible-slot.toml",
+        "scenes/robot-window.toml",
         "missing.toml",
     ];
     let scene = scenes.choose(rng).unwrap().to_string();
@@ -321,7 +322,7 @@ fn command_line(rng: &mut ChaCha8Rng, out: &Sentinels) -> Vec<String> {
         }
         "check" => args.push(scene),
         "ik" => {
-            let modules = ["0", "1", "11", "100000", "100001", "x"]
+            let modules = ["0", "1", "11", "2000", "100001", "x"]
                 .choose(rng)
                 .unwrap();
             flag(&mut args, "modules", modules.to_string());
@@ -348,6 +349,10 @@ fn command_line(rng: &mut ChaCha8Rng, out: &Sentinels) -> Vec<String> {
             }
             if rng.random_bool(0.5) {
                 args.push("--extensible".into());
+            }
+            if rng.random_bool(0.2) {
+                let v = number(rng);
+                flag(&mut args, "joint-limit", v);
             }
             args.push("--json".into());
         }
@@ -394,6 +399,10 @@ fn command_line(rng: &mut ChaCha8Rng, out: &Sentinels) -> Vec<String> {
                 }
                 if rng.random_bool(0.3) {
                     flag(&mut args, "rrd", out.path("out.rrd"));
+                    if rng.random_bool(0.3) {
+                        let n = ["0", "1", "11", "10001", "x"].choose(rng).unwrap();
+                        flag(&mut args, "record-chain", n.to_string());
+                    }
                 }
                 if rng.random_bool(0.1) {
                     flag(

@@ -240,7 +240,7 @@ fn a_fixed_length_reaches_the_target_where_its_end_lies() {
     }
 }
 
-/// A joint limit below the chain's largest joint angle is reported (exit 2, JSON still
+/// A joint limit below the chain's largest joint angle is reported (exit 1, JSON still
 /// written) and one above it is not.
 #[test]
 fn joint_limits_are_reported() {
@@ -274,11 +274,31 @@ fn joint_limits_are_reported() {
     assert_eq!(code, 0);
     assert!(json["limit_violations"].as_array().unwrap().is_empty());
     let (code, json) = run(largest * 0.99);
-    assert_eq!(code, 2);
+    assert_eq!(code, 1);
     let v = json["limit_violations"].as_array().unwrap();
     assert!(!v.is_empty());
     assert!(
         v.iter()
             .all(|v| v["angle"].as_f64().unwrap().abs() > largest * 0.99)
     );
+}
+
+/// `--phi -1e-4` was read as an unknown flag `-1` (clap's negative-number test does not
+/// know exponents): every number flag takes a value that starts with a hyphen.
+#[test]
+fn negative_numbers_with_exponents_are_values() {
+    let (code, json, err) = ik(&["--modules", "3", "--delta", "-2e-1", "--phi", "-1e-4"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(json["phi"].as_f64(), Some(-1e-4));
+    for command in [
+        vec!["shape", "--delta", "-1e-3", "--phi", "-1e-4"],
+        vec!["plan", "scenes/wall-gap.toml", "--time-limit", "-1e1"],
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_beamplan"))
+            .args(&command)
+            .output()
+            .unwrap();
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(!err.contains("unexpected argument"), "{command:?}: {err}");
+    }
 }

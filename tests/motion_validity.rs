@@ -52,7 +52,8 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     let mut worst: f64 = 0.0;
     let mut jumps = 0;
-    for scene in shipped() {
+    // A robot's chain has no displacement bound (`tests/robot.rs`).
+    for scene in shipped().into_iter().filter(|s| s.object.robot.is_none()) {
         let mut checker = ValidityChecker::new(&scene).unwrap();
         // Unobstructed, so that the discrete check judges continuity alone.
         let open = Scene::parse(&scene.path, &free_of_obstacles(&scene)).unwrap();
@@ -167,7 +168,8 @@ fn brute_force_valid(
 fn certified_motions_are_never_found_in_collision_by_brute_force() {
     let mut rng = ChaCha8Rng::seed_from_u64(9);
     let (mut passed, mut rejected, mut discrete_passed, mut discrete_misses) = (0, 0, 0, 0);
-    for scene in shipped() {
+    // A robot's motions are never certified (`tests/robot.rs`).
+    for scene in shipped().into_iter().filter(|s| s.object.robot.is_none()) {
         let resolution = scene.planner.resolution;
         let space = scene.space();
         let mut certified = ValidityChecker::new(&scene).unwrap();

@@ -40,8 +40,11 @@ fn solved_count(scene: &Scene, algorithm: Algorithm) -> usize {
             solved += 1;
             recheck(scene, &planned.path).unwrap_or_else(|e| panic!("{name}: {e}"));
             recheck(scene, &planned.raw).unwrap_or_else(|e| panic!("{name} (search): {e}"));
-            let margin = planned.certified_margin.expect("lazy paths are certified");
-            assert!(margin > 0.0, "{name}: margin {margin}");
+            // A robot's motions are checked discretely (its scenes' default): no margin.
+            if scene.planner.motion_check != MotionCheck::Discrete {
+                let margin = planned.certified_margin.expect("lazy paths are certified");
+                assert!(margin > 0.0, "{name}: margin {margin}");
+            }
         } else {
             assert_eq!(
                 planned.plan.outcome,
@@ -122,7 +125,11 @@ fn rrt_connect_solves_the_untuned_scenes() {
 fn rrt_connect_plans_with_the_elastica_on_the_shipped_scenes() {
     let mut planned = 0;
     for scene in shipped() {
-        if scene.object.extensible || scene.object.model == beamplan::model::ModelKind::Elastica {
+        // (A robot on the elastica is checked discretely, not certified: `tests/robot.rs`.)
+        if scene.object.extensible
+            || scene.object.model == beamplan::model::ModelKind::Elastica
+            || scene.object.robot.is_some()
+        {
             continue;
         }
         let text = std::fs::read_to_string(&scene.path).unwrap();

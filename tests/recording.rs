@@ -7,6 +7,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 use std::process::Command;
 
+use beamplan::model::ChainModel;
 use beamplan::planning::{PlanRequest, plan_scene};
 use beamplan::recording::{PlanLog, entity};
 use common::command::{beamplan_in, scratch};
@@ -25,12 +26,22 @@ struct Logged {
 /// Plans `scene` with a recording to memory; returns the recording's entities and the
 /// number of blueprint messages.
 fn record(scene_name: &str, planner: &str) -> (BTreeMap<String, Logged>, usize) {
+    record_with_chain(scene_name, planner, None)
+}
+
+/// As [`record`], also drawing a robot of `chain` modules fitted onto every step.
+fn record_with_chain(
+    scene_name: &str,
+    planner: &str,
+    chain: Option<usize>,
+) -> (BTreeMap<String, Logged>, usize) {
     let scene = shipped_named(scene_name);
     let (stream, storage) = rerun::RecordingStreamBuilder::new("beamplan-test")
         .memory()
         .unwrap();
     let model = scene.object.model().unwrap();
-    let log = PlanLog::new(&stream, &model);
+    let robot = chain.map(|n| ChainModel::new(model.clone(), n, None).unwrap());
+    let log = PlanLog::new(&stream, &model).with_chain(robot.as_ref());
     log.scene(&scene);
     let mut search = log.search();
     let request = PlanRequest {
@@ -254,4 +265,23 @@ fn recordings_and_path_files_survive_failed_and_interrupted_runs() {
     child.kill().unwrap();
     child.wait().unwrap();
     unchanged();
+}
+
+/// `plan --record-chain N`: the fitted robot's modules and joints at every step of the
+/// solution, on the step timeline, one row per step like the curve.
+#[test]
+fn a_recorded_chain_is_drawn_at_every_step() {
+    let (entities, _) = record_with_chain("wall-gap", "rrt-connect", Some(11));
+    let steps = entities[&format!("/{}", entity::CURVE)].rows;
+    assert!(steps > 10);
+    for part in ["modules", "joints"] {
+        let logged = &entities[&format!("/{}/{part}", entity::CHAIN)];
+        assert_eq!(logged.rows, steps, "{part}");
+        assert!(
+            !logged.is_static && logged.timelines.contains(entity::STEP),
+            "{part}"
+        );
+    }
+    let (without, _) = record("wall-gap", "rrt-connect");
+    assert!(!without.keys().any(|k| k.contains("chain")));
 }

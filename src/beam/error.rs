@@ -47,6 +47,22 @@ pub enum ShapeError {
         next = index + 1
     )]
     DegeneratePolyline { index: usize },
+    #[error("the robot's chain: {0}")]
+    Chain(String),
+    #[error(
+        "the robot's joint {joint} bends {angle:.6} rad, beyond its limit of {limit} rad: \
+         choose a gentler deformation, more modules or a wider joint_limit"
+    )]
+    JointLimit {
+        joint: usize,
+        angle: f64,
+        limit: f64,
+    },
+    #[error(
+        "motions of a {model} cannot be certified (no displacement bound is derived for \
+         it): use motion_check = \"discrete\" (or --motion-check discrete)"
+    )]
+    Uncertifiable { model: &'static str },
 }
 
 impl From<elastica::ElasticaError> for ShapeError {

@@ -36,7 +36,7 @@ pub struct BenchArgs {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Seconds per run; overrides each scene's.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     time_limit: Option<f64>,
     /// Write one row per run here (CSV).
     #[arg(long)]

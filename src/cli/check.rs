@@ -77,6 +77,17 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
         o.phi.min,
         o.phi.max
     )?;
+    if let Some(r) = &o.robot {
+        let limit = r.joint_limit.map_or("no joint limit".to_string(), |b| {
+            format!("joints within +-{b} rad")
+        });
+        writeln!(
+            out,
+            "robot: {} modules fitted onto the curve, width {}, {limit}",
+            r.modules,
+            2.0 * o.radius
+        )?;
+    }
     writeln!(out, "obstacles: {}", scene.obstacles.len())?;
     for obstacle in &scene.obstacles {
         let what = match &obstacle.kind {

@@ -26,10 +26,10 @@ pub struct IkArgs {
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=100_000))]
     modules: u64,
     /// Lateral position of the curve's free end (with --phi).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     delta: Option<f64>,
     /// Tangent angle of the curve's free end, radians (with --delta).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     phi: Option<f64>,
     /// The end effector's target pose X,Y,HEADING relative to the base, instead of --delta
     /// and --phi: the curve ending at (X, Y) with tangent angle HEADING (with --extensible
@@ -37,7 +37,7 @@ pub struct IkArgs {
     #[arg(long, allow_hyphen_values = true, value_name = "X,Y,HEADING")]
     target: Option<String>,
     /// Arc length of the curve (its span with --extensible).
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     length: f64,
     /// The curve's model: koh-liu, cubic or elastica.
     #[arg(long, default_value = "koh-liu")]
@@ -46,11 +46,11 @@ pub struct IkArgs {
     #[arg(long)]
     extensible: bool,
     /// The modules' length; by default the one that puts the last joint on the free end.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     module_length: Option<f64>,
     /// Joint limit, radians: every relative joint angle within [-B, B]; a chain beyond it
-    /// is reported and exits with 2.
-    #[arg(long, allow_negative_numbers = true, value_name = "B")]
+    /// is reported and exits with 1.
+    #[arg(long, allow_hyphen_values = true, value_name = "B")]
     joint_limit: Option<f64>,
     /// Print one JSON object instead of the readable report.
     #[arg(long)]
@@ -188,7 +188,7 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
             violations[0].joint,
             violations[0].angle
         );
-        Ok(ExitCode::from(2))
+        Ok(ExitCode::from(1))
     }
 }
 

@@ -14,6 +14,16 @@ pub struct ObjectReport {
     #[serde(serialize_with = "model_name", deserialize_with = "model_from_name")]
     pub model: ModelKind,
     pub extensible: bool,
+    /// A `[robot]` scene's robot: `modules` and `joint_limit` (radians, or null).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<RobotReport>,
+}
+
+/// The robot of a `[robot]` scene, in the path file.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RobotReport {
+    pub modules: usize,
+    pub joint_limit: Option<f64>,
 }
 
 /// One path file.

@@ -4,7 +4,8 @@ use std::process::ExitCode;
 use clap::Args;
 
 use super::CliError;
-use super::path_file::{ObjectReport, PathFile};
+use super::path_file::{ObjectReport, PathFile, RobotReport};
+use crate::model::{ChainModel, ObjectModel};
 use crate::output::{Outputs, check_writable};
 use crate::planning::{Outcome, PlanRequest, Planned, SearchObserver, Stop, plan_scene};
 use crate::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
@@ -23,7 +24,7 @@ pub struct PlanArgs {
     seed: Option<u64>,
     /// Seconds for the whole run (search, certification, post-processing); overrides the
     /// scene's. When it cuts work short, the output says so.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     time_limit: Option<f64>,
     /// How motions are checked; overrides the scene's [planner] motion_check [default: lazy].
     #[arg(long)]
@@ -54,6 +55,11 @@ pub struct PlanArgs {
     /// scene's].
     #[arg(long)]
     range: Option<f64>,
+    /// Record a hyper-redundant robot of N equal modules fitted onto the curve at every
+    /// step of the solution (`world/solution/chain`; with a robot scene, N modules on the
+    /// curve its robot is fitted onto).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10_000))]
+    record_chain: Option<u64>,
 }
 
 impl PlanArgs {
@@ -73,6 +79,7 @@ impl PlanArgs {
             objective: None,
             lower_energy: false,
             range: None,
+            record_chain: None,
         }
     }
 }
@@ -108,7 +115,17 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
         spawn: args.spawn,
         connect: args.connect.clone(),
     })?;
-    let log = PlanLog::new(recording.stream(), &model);
+    let chain = args
+        .record_chain
+        .map(|n| {
+            let curve = match &model {
+                ObjectModel::Chain(robot) => robot.curve_model().clone(),
+                curve => curve.clone(),
+            };
+            ChainModel::new(curve, n as usize, None)
+        })
+        .transpose()?;
+    let log = PlanLog::new(recording.stream(), &model).with_chain(chain.as_ref());
     let recorded = recording.stream().is_enabled();
     let mut search = log.search();
     if recorded {
@@ -207,6 +224,10 @@ fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFil
             radius: scene.object.radius,
             model: scene.object.model,
             extensible: scene.object.extensible,
+            robot: scene.object.robot.map(|r| RobotReport {
+                modules: r.modules,
+                joint_limit: r.joint_limit,
+            }),
         }),
         waypoints: planned.path.iter().map(|q| q.to_array()).collect(),
         reason: reason(&planned.plan.outcome, request.time_limit),

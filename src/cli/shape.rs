@@ -11,13 +11,13 @@ use crate::model::ModelKind;
 #[derive(Debug, Args)]
 pub struct ShapeArgs {
     /// Arc length of the object (its span L with --extensible), > 0.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     length: f64,
     /// Lateral position of the free end in the local frame (+ to the left).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     delta: f64,
     /// Tangent angle of the free end in radians (|phi| < pi/2 for the beam models).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     phi: f64,
     /// Shape model: koh-liu (the paper's Eq. 18), cubic (exact small-deflection optimum)
     /// or elastica (exact large deflection; inextensible; points equally spaced in arc

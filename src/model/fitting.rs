@@ -135,7 +135,8 @@ pub enum ModelCurve {
 }
 
 impl ObjectModel {
-    /// The curve of `q`'s deformation, in the local frame, as a fitting curve.
+    /// The curve of `q`'s deformation, in the local frame, as a fitting curve (a robot's:
+    /// the curve it is fitted onto).
     ///
     /// # Errors
     /// When the deformation has no shape in this model.
@@ -147,6 +148,7 @@ impl ObjectModel {
             ObjectModel::Elastica(m) => {
                 ModelCurve::Elastica(Box::new(ElasticaCurve::new(m.solve(q)?)))
             }
+            ObjectModel::Chain(m) => m.curve_model().fitting_curve(q)?,
         })
     }
 }

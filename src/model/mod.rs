@@ -3,6 +3,7 @@
 //! [`ShapeModel`]; a new model is added by implementing it (and naming it in
 //! [`ModelKind`]), touching nothing in validity or planning.
 
+mod chain;
 mod elastica;
 mod fitting;
 mod graph;
@@ -12,6 +13,7 @@ use std::str::FromStr;
 
 /// Why a shape could not be computed (every model's).
 pub use crate::beam::ShapeError;
+pub use chain::ChainModel;
 pub use elastica::ElasticaModel;
 pub use fitting::{BeamCurve, ElasticaCurve, ModelCurve};
 pub use graph::GraphModel;
@@ -61,6 +63,12 @@ pub trait ShapeModel {
     /// # Errors
     /// The first end condition of the ranges that cannot.
     fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError>;
+
+    /// Whether [`ShapeModel::motion_bound`] is a bound, so that motions can be certified
+    /// (a robot's chain has none: its motions are checked discretely).
+    fn certifiable(&self) -> bool {
+        true
+    }
 }
 
 /// What [`ShapeModel::sample_into`] says about the sampled curve.
@@ -140,6 +148,8 @@ impl clap::ValueEnum for ModelKind {
 pub enum ObjectModel {
     Graph(GraphModel),
     Elastica(ElasticaModel),
+    /// A hyper-redundant robot fitted onto another model's curves.
+    Chain(Box<ChainModel>),
 }
 
 impl ObjectModel {
@@ -169,6 +179,7 @@ impl ShapeModel for ObjectModel {
         match self {
             ObjectModel::Graph(m) => m.samples(),
             ObjectModel::Elastica(m) => m.samples(),
+            ObjectModel::Chain(m) => m.samples(),
         }
     }
     #[inline]
@@ -176,18 +187,21 @@ impl ShapeModel for ObjectModel {
         match self {
             ObjectModel::Graph(m) => m.sample_into(q, out),
             ObjectModel::Elastica(m) => m.sample_into(q, out),
+            ObjectModel::Chain(m) => m.sample_into(q, out),
         }
     }
     fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {
         match self {
             ObjectModel::Graph(m) => m.curve(q, points),
             ObjectModel::Elastica(m) => m.curve(q, points),
+            ObjectModel::Chain(m) => m.curve(q, points),
         }
     }
     fn energy(&self, q: &Config) -> Result<f64, ShapeError> {
         match self {
             ObjectModel::Graph(m) => m.energy(q),
             ObjectModel::Elastica(m) => m.energy(q),
+            ObjectModel::Chain(m) => m.energy(q),
         }
     }
     #[inline]
@@ -195,12 +209,20 @@ impl ShapeModel for ObjectModel {
         match self {
             ObjectModel::Graph(m) => m.motion_bound(a, b),
             ObjectModel::Elastica(m) => m.motion_bound(a, b),
+            ObjectModel::Chain(m) => m.motion_bound(a, b),
+        }
+    }
+    fn certifiable(&self) -> bool {
+        match self {
+            ObjectModel::Chain(m) => m.certifiable(),
+            _ => true,
         }
     }
     fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError> {
         match self {
             ObjectModel::Graph(m) => m.check_ranges(delta, phi),
             ObjectModel::Elastica(m) => m.check_ranges(delta, phi),
+            ObjectModel::Chain(m) => m.check_ranges(delta, phi),
         }
     }
 }

@@ -10,7 +10,7 @@ use super::{
     AnyPlanner, Objective, OptimizationObjective, Outcome, Plan, Query, SHORTCUT_ATTEMPTS,
     SearchObserver, Stop, Termination, default_step, lower_energy, shortcut, solve,
 };
-use crate::model::ShapeError;
+use crate::model::{ShapeError, ShapeModel};
 use crate::scene::Scene;
 use crate::settings::{Algorithm, MotionCheck, ObjectiveKind};
 use crate::space::Config;
@@ -89,7 +89,8 @@ impl Planned {
 /// for the request's seed unless the time limit cuts it short (the result says so).
 ///
 /// # Errors
-/// When the scene's object cannot form shapes (a loaded scene always can).
+/// When the scene's object cannot form shapes (a loaded scene always can), or a robot's
+/// motions are to be certified.
 pub fn plan_scene(
     scene: &Scene,
     request: &PlanRequest,
@@ -100,6 +101,9 @@ pub fn plan_scene(
         .with_motion_check(request.motion_check)
         .with_deadline(deadline.deadline());
     let model = scene.object.model()?;
+    if request.motion_check != MotionCheck::Discrete && !model.certifiable() {
+        return Err(ShapeError::Uncertifiable { model: "robot" });
+    }
     let space = scene.space();
     let step = request
         .range

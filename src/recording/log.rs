@@ -8,7 +8,7 @@ use rerun::blueprint::{
 use rerun::{LineStrips2D, Points2D, Radius, RecordingStream, Scalars, Transform3D};
 
 use crate::geometry::Point;
-use crate::model::{ObjectModel, ShapeModel};
+use crate::model::{ChainModel, ObjectModel, ShapeModel};
 use crate::placement::{densify, world_curve};
 use crate::planning::SearchObserver;
 use crate::scene::Scene;
@@ -34,6 +34,9 @@ pub mod entity {
     pub const TRACES: &str = "world/solution/traces";
     pub const CURVE: &str = "world/solution/curve";
     pub const ENDS: &str = "world/solution/ends";
+    /// A robot fitted onto the curve at each step (`plan --record-chain N`): modules and
+    /// joints.
+    pub const CHAIN: &str = "world/solution/chain";
     /// Curvature energy of the curve at each step.
     pub const ENERGY: &str = "energy";
     pub const ITERATION: &str = "iteration";
@@ -48,6 +51,7 @@ const SEARCH: [u8; 4] = [90, 130, 200, 140];
 const RAW: [u8; 4] = [230, 150, 40, 110];
 const SOLUTION: [u8; 4] = [30, 30, 30, 255];
 const FREE_END: [u8; 4] = [150, 60, 170, 255];
+const CHAIN: [u8; 4] = [60, 140, 200, 200];
 
 /// Draw order, back to front: what matters most is drawn last.
 mod layer {
@@ -56,6 +60,7 @@ mod layer {
     pub const TRACES: f32 = 40.0;
     pub const ENDS: f32 = 50.0;
     pub const CURVE: f32 = 60.0;
+    pub const CHAIN: f32 = 70.0;
 }
 
 /// Steps the solution's animation has at most.
@@ -75,6 +80,7 @@ pub struct PlanLog<'r> {
     stream: &'r RecordingStream,
     model: &'r ObjectModel,
     samples: usize,
+    chain: Option<&'r ChainModel>,
 }
 
 /// Drawn width of curves: a fixed on-screen width, since the object's own radius is
@@ -90,7 +96,13 @@ impl<'r> PlanLog<'r> {
             stream,
             model,
             samples: model.samples().max(32),
+            chain: None,
         }
+    }
+
+    /// The same log, also drawing `chain` fitted onto the solution's curve at every step.
+    pub fn with_chain(self, chain: Option<&'r ChainModel>) -> PlanLog<'r> {
+        PlanLog { chain, ..self }
     }
 
     fn curve(&self, q: &Config) -> Vec<[f32; 2]> {
@@ -248,12 +260,47 @@ impl<'r> PlanLog<'r> {
                     .with_draw_order(layer::CURVE),
             )
             .ok();
+            if let Some(chain) = self.chain {
+                self.log_chain(chain, q);
+            }
             // Every state of a valid path has a shape.
             if let Ok(energy) = energy {
                 s.log(entity::ENERGY, &Scalars::new([energy])).ok();
             }
         }
         s.reset_time();
+    }
+}
+
+impl PlanLog<'_> {
+    /// `chain` fitted onto `q`'s curve, or nothing where it cannot be fitted (the
+    /// fitting's own errors: no exact fit on a curve that curls back).
+    fn log_chain(&self, chain: &ChainModel, q: &Config) {
+        let Ok(joints) = world_curve(chain, q, 2) else {
+            self.stream
+                .log(entity::CHAIN, &rerun::Clear::recursive())
+                .ok();
+            return;
+        };
+        let joints: Vec<[f32; 2]> = joints.iter().map(xy).collect();
+        self.stream
+            .log(
+                format!("{}/modules", entity::CHAIN),
+                &LineStrips2D::new([joints.clone()])
+                    .with_colors([CHAIN])
+                    .with_radii([Radius::new_ui_points(3.0)])
+                    .with_draw_order(layer::CHAIN),
+            )
+            .ok();
+        self.stream
+            .log(
+                format!("{}/joints", entity::CHAIN),
+                &Points2D::new(joints)
+                    .with_colors([SOLUTION])
+                    .with_radii([Radius::new_ui_points(3.0)])
+                    .with_draw_order(layer::CHAIN + 1.0),
+            )
+            .ok();
     }
 }
 

@@ -14,9 +14,10 @@ use toml::Spanned;
 use super::error::{Problem, SceneError};
 use super::index::ObstacleIndex;
 use super::obstacle::{Obstacle, ObstacleKind, check_simple_polygon};
-use super::{ObjectSpec, PlannerSettings, Scene};
+use super::{ObjectSpec, PlannerSettings, RobotSpec, Scene};
 use crate::geometry::{Point, wrap_angle};
 use crate::model::{ModelKind, ShapeModel};
+use crate::settings::MotionCheck;
 use crate::space::{Config, Interval, Workspace};
 
 /// The accepted ranges of a scene's numbers.
@@ -30,6 +31,8 @@ pub mod limits {
     pub const RESOLUTION_TO_LENGTH: f64 = 1e-6;
     /// Most sample points along the curve.
     pub const SAMPLES: i64 = 100_000;
+    /// Most modules of a robot.
+    pub const MODULES: i64 = 10_000;
 }
 
 #[derive(Deserialize)]
@@ -43,6 +46,14 @@ struct SceneFile {
     obstacles: Vec<Spanned<ObstacleFile>>,
     query: QueryFile,
     planner: Option<PlannerFile>,
+    robot: Option<RobotFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RobotFile {
+    modules: Spanned<i64>,
+    joint_limit: Option<Spanned<f64>>,
 }
 
 type Numbers = Spanned<Vec<f64>>;
@@ -192,7 +203,7 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
     let src = Source { path, text };
 
     let workspace = workspace(&src, &file.workspace)?;
-    let object = object(&src, &file.object, &workspace)?;
+    let object = object(&src, &file.object, file.robot.as_ref(), &workspace)?;
 
     let obstacles = file
         .obstacles
@@ -253,7 +264,12 @@ fn workspace(src: &Source, w: &WorkspaceFile) -> Result<Workspace, SceneError> {
     })
 }
 
-fn object(src: &Source, o: &ObjectFile, workspace: &Workspace) -> Result<ObjectSpec, SceneError> {
+fn object(
+    src: &Source,
+    o: &ObjectFile,
+    robot_file: Option<&RobotFile>,
+    workspace: &Workspace,
+) -> Result<ObjectSpec, SceneError> {
     let length = src.positive(&o.length, "object.length")?;
     let shortest = limits::LENGTH_TO_EXTENT * workspace.extent();
     if length < shortest {
@@ -314,6 +330,7 @@ fn object(src: &Source, o: &ObjectFile, workspace: &Workspace) -> Result<ObjectS
         samples,
         delta,
         phi,
+        robot: robot_file.map(|r| robot(src, r)).transpose()?,
     };
     let built = spec.model().map_err(|e| {
         let (key, span) = match (&e, &o.model) {
@@ -330,6 +347,44 @@ fn object(src: &Source, o: &ObjectFile, workspace: &Workspace) -> Result<ObjectS
         src.error(span, key, e.into())
     })?;
     Ok(spec)
+}
+
+fn robot(src: &Source, r: &RobotFile) -> Result<RobotSpec, SceneError> {
+    let modules = *r.modules.get_ref();
+    if !(1..=limits::MODULES).contains(&modules) {
+        return Err(src.error(
+            r.modules.span(),
+            "robot.modules",
+            Problem::CountOutOfRange {
+                value: modules,
+                min: 1,
+                max: limits::MODULES,
+            },
+        ));
+    }
+    let joint_limit = match &r.joint_limit {
+        None => None,
+        Some(b) => {
+            let v = src.positive(b, "robot.joint_limit")?;
+            if v > std::f64::consts::PI {
+                return Err(src.error(
+                    b.span(),
+                    "robot.joint_limit",
+                    Problem::OutsideRange {
+                        value: v,
+                        range: "joint angle (radians)",
+                        min: 0.0,
+                        max: std::f64::consts::PI,
+                    },
+                ));
+            }
+            Some(v)
+        }
+    };
+    Ok(RobotSpec {
+        modules: modules as usize,
+        joint_limit,
+    })
 }
 
 fn obstacle(src: &Source, index: usize, o: &Spanned<ObstacleFile>) -> Result<Obstacle, SceneError> {
@@ -483,6 +538,10 @@ fn planner(
                 .map_err(|e: crate::settings::UnknownName| {
                     src.error(m.span(), "planner.motion_check", e.into())
                 })?;
+        if object.robot.is_some() && settings.motion_check != MotionCheck::Discrete {
+            let problem = crate::model::ShapeError::Uncertifiable { model: "robot" };
+            return Err(src.error(m.span(), "planner.motion_check", problem.into()));
+        }
     }
     Ok(settings)
 }

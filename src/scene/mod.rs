@@ -13,7 +13,7 @@ pub use index::{Leaf, ObstacleIndex};
 pub use obstacle::{Obstacle, ObstacleKind, check_simple_polygon};
 
 use crate::model::ShapeError;
-use crate::model::{ModelKind, ObjectModel};
+use crate::model::{ChainModel, ModelKind, ObjectModel};
 use crate::settings::{Algorithm, MotionCheck};
 use crate::space::{Config, ConfigSpace, Interval, Workspace};
 
@@ -32,6 +32,17 @@ pub struct ObjectSpec {
     pub delta: Interval,
     /// Sampling range of phi.
     pub phi: Interval,
+    /// Plan a hyper-redundant robot fitted onto the curve instead of the curve itself.
+    pub robot: Option<RobotSpec>,
+}
+
+/// The scene's `[robot]` table: equal rigid modules (width `2 radius`, round ends)
+/// fitted onto the object's curve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RobotSpec {
+    pub modules: usize,
+    /// Every relative joint angle within `[-limit, limit]` radians.
+    pub joint_limit: Option<f64>,
 }
 
 impl ObjectSpec {
@@ -42,7 +53,15 @@ impl ObjectSpec {
     /// # Errors
     /// When the model cannot be built (a loaded scene's always can).
     pub fn model(&self) -> Result<ObjectModel, ShapeError> {
-        ObjectModel::new(self.model, self.length, self.extensible, self.samples)
+        let curve = ObjectModel::new(self.model, self.length, self.extensible, self.samples)?;
+        match self.robot {
+            None => Ok(curve),
+            Some(r) => Ok(ObjectModel::Chain(Box::new(ChainModel::new(
+                curve,
+                r.modules,
+                r.joint_limit,
+            )?))),
+        }
     }
 }
 
@@ -69,7 +88,12 @@ impl PlannerSettings {
             seed: 0,
             time_limit: Self::DEFAULT_TIME_LIMIT,
             resolution: 0.01 * object.length,
-            motion_check: MotionCheck::default(),
+            // A robot's motions have no displacement bound to certify them with.
+            motion_check: if object.robot.is_some() {
+                MotionCheck::Discrete
+            } else {
+                MotionCheck::default()
+            },
         }
     }
 }

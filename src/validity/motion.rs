@@ -33,6 +33,11 @@ pub enum Uncertified {
     Budget { t: f64, states: u64 },
     #[error("the time limit passed at t = {t:.6}")]
     Deadline { t: f64 },
+    /// A robot's chain, or an elastica motion through deformations with no equilibrium.
+    #[error(
+        "no displacement bound for this motion (a robot, or an elastica change with no equilibrium along it)"
+    )]
+    Unbounded,
 }
 
 /// Largest displacement between matching points of two placed polylines.
@@ -210,13 +215,20 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
     /// the whole continuous curve then keeps clearance > radius.
     ///
     /// # Errors
-    /// The first invalid state found, or a budget of `8 ceil(V / resolution) + 64` states
+    /// No finite motion bound (a robot; an elastica change with no equilibrium along it),
+    /// the first invalid state found, or a budget of `8 ceil(V / resolution) + 64` states
     /// (`V` the motion's displacement bound) spent before the end: a grazing contact.
     pub fn certify(&mut self, a: &Config, b: &Config) -> Result<Certificate, Uncertified> {
+        if !self.model.certifiable() {
+            return Err(Uncertified::Unbounded);
+        }
         let before = self.counts.states;
         self.check_state(b)
             .map_err(|why| Uncertified::Invalid { t: 1.0, why })?;
         let whole = self.displacement_bound(a, b);
+        if !whole.is_finite() {
+            return Err(Uncertified::Unbounded);
+        }
         let budget = 8 * (whole / self.resolution).ceil() as u64 + 64;
         let mut least = f64::INFINITY;
         let mut t = 0.0;
@@ -230,6 +242,9 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
             }
             let q = self.space.interpolate(a, b, t);
             let rest = self.displacement_bound(&q, b);
+            if !rest.is_finite() {
+                return Err(Uncertified::Unbounded);
+            }
             // Clearance beyond the rest of the motion's travel is not needed, but is looked
             // for up to the resolution, so that the least margin reported means something.
             let margin = self

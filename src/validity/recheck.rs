@@ -1,6 +1,7 @@
 //! A brute-force recheck of a planned path.
 
 use super::{Invalidity, ValidityChecker};
+use crate::model::ShapeModel;
 use crate::scene::Scene;
 use crate::space::{Config, StateSpace};
 
@@ -20,13 +21,31 @@ pub enum PathFault {
         states: usize,
         why: Invalidity,
     },
+    #[error("motion {motion} at t = {t:.9}: {why}")]
+    InvalidAt {
+        motion: usize,
+        t: f64,
+        why: Invalidity,
+    },
+    #[error(
+        "motion {motion}: the shape jumps near t = {t:.9} (a model without a displacement bound, rechecked on measured displacements: states 2^-30 apart still move more than the spacing)"
+    )]
+    Jump { motion: usize, t: f64 },
 }
+
+/// Halvings after which two states still more than the spacing apart are a jump.
+const MAX_HALVINGS: u32 = 30;
 
 /// A brute-force recheck of a planned path: it starts at `start`, ends at `goal`, and
 /// every state along every motion is valid when the states are spaced so that no point of
 /// the curve moves more than `spacing` between two of them (by
 /// [`ValidityChecker::displacement_bound`]). Use a spacing finer than the scene's
 /// resolution (benches and tests use a tenth).
+///
+/// A model without a displacement bound (a robot), or a motion whose bound is infinite
+/// (an elastica change through deformations with no equilibrium), is rechecked on
+/// measured displacements instead: states are halved until every sample point (joint) of consecutive ones is at
+/// most `spacing` apart.
 ///
 /// It is independent of the motion checks (discrete, certified and lazy planning alike):
 /// it shares with them only the state check and the displacement bound, which the tests
@@ -58,16 +77,59 @@ pub fn recheck_path(scene: &Scene, path: &[Config], spacing: f64) -> Result<(), 
             .check_state(first)
             .map_err(|why| invalid(0, 0, 1, why));
     }
+    let bounded = checker.model().certifiable();
     for (motion, w) in path.windows(2).enumerate() {
-        let states = (checker.displacement_bound(&w[0], &w[1]) / spacing)
-            .ceil()
-            .max(1.0) as usize;
+        let bound = checker.displacement_bound(&w[0], &w[1]);
+        if !bounded || !bound.is_finite() {
+            measured(&mut checker, &space, w, spacing, motion)?;
+            continue;
+        }
+        let states = (bound / spacing).ceil().max(1.0) as usize;
         for state in 0..=states {
             let q = space.interpolate(&w[0], &w[1], state as f64 / states as f64);
             checker
                 .check_state(&q)
                 .map_err(|why| invalid(motion, state, states, why))?;
         }
+    }
+    Ok(())
+}
+
+/// Checks the motion `w[0] -> w[1]` halving until consecutive states' placed sample points
+/// are at most `spacing` apart.
+fn measured(
+    checker: &mut ValidityChecker<'_>,
+    space: &impl StateSpace,
+    w: &[Config],
+    spacing: f64,
+    motion: usize,
+) -> Result<(), PathFault> {
+    let place = |checker: &mut ValidityChecker<'_>, t: f64| {
+        let q = space.interpolate(&w[0], &w[1], t);
+        let mut points = Vec::new();
+        checker
+            .place(&q, &mut points)
+            .and_then(|required| checker.collider.margin(&points, required, 0.0))
+            .map_err(|why| PathFault::InvalidAt { motion, t, why })?;
+        Ok::<_, PathFault>(points)
+    };
+    let mut stack = vec![(0.0, place(checker, 0.0)?, 1.0, place(checker, 1.0)?, 0)];
+    while let Some((ta, a, tb, b, depth)) = stack.pop() {
+        let moved = a
+            .iter()
+            .zip(&b)
+            .map(|(p, q)| (p - q).norm())
+            .fold(0.0, f64::max);
+        if moved <= spacing {
+            continue;
+        }
+        if depth >= MAX_HALVINGS {
+            return Err(PathFault::Jump { motion, t: ta });
+        }
+        let tm = 0.5 * (ta + tb);
+        let m = place(checker, tm)?;
+        stack.push((tm, m.clone(), tb, b, depth + 1));
+        stack.push((ta, a, tm, m, depth + 1));
     }
     Ok(())
 }

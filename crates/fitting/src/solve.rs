@@ -95,28 +95,23 @@ pub(crate) fn solve_end_length<C: Curve + ?Sized>(
         };
         let last = joints[modules];
         let f = last.u - 1.0;
-        let distance = if f <= 0.0 {
-            (last.p - probe.end.p).norm()
-        } else {
-            f * end_speed
-        };
-        if distance < best.1 {
-            best = (x, distance);
-        }
-        if distance <= converged {
-            if precision == Precision::Full {
+        if precision == Precision::Full {
+            let distance = if f <= 0.0 {
+                (last.p - probe.end.p).norm()
+            } else {
+                f * end_speed
+            };
+            if distance < best.1 {
+                best = (x, distance);
+            }
+            if distance <= converged {
                 return Ok(snap(joints, modules, probe, x, walked.monotone, iteration));
             }
-            // A coarse chain landed: lay it again precisely at the same length.
-            std::mem::swap(&mut old_joints, joints);
-            std::mem::swap(&mut old_sensitivities, &mut sensitivities);
-            old_length = x;
-            continue;
-        }
-        if f < 0.0 {
-            lo = x;
-        } else {
-            hi = x;
+            if f < 0.0 {
+                lo = x;
+            } else {
+                hi = x;
+            }
         }
         std::mem::swap(&mut old_joints, joints);
         std::mem::swap(&mut old_sensitivities, &mut sensitivities);
@@ -126,6 +121,22 @@ pub(crate) fn solve_end_length<C: Curve + ?Sized>(
             .filter(|d| *d > 0.0)
             .map(|d| x - f / d)
             .filter(|v| *v > lo && *v < hi);
+        if precision == Precision::Coarse {
+            // The coarse chain's joints are off by up to ~1e-9 each, so its `F` is known only
+            // to about N 1e-9. On a nearly straight curve `F(arc / N)` (the chord deficit) is
+            // smaller than that, and the coarse sign can be wrong: taken as a bracket end, it
+            // made bisection close in on a "jump" that is not there. So the coarse chain only
+            // steers (a Newton step, or the same length again precisely); it neither
+            // brackets nor counts as the best chain.
+            x = match newton.filter(|v| *v <= 1e12 * probe.speed_bound) {
+                Some(v) => {
+                    newton_steps += 1;
+                    v
+                }
+                None => x,
+            };
+            continue;
+        }
         let shrinking = f.abs() < 0.5 * previous_f;
         previous_f = f.abs();
         x = match newton {
