@@ -319,12 +319,27 @@ fn command_line(rng: &mut ChaCha8Rng, out: &Sentinels) -> Vec<String> {
                     args.push(switch.into());
                 }
             }
+            // Contacts: supports (some coincident, outside the span, with bad sides) or
+            // a surface.
+            while rng.random_bool(0.25) {
+                let side = ["", ",below", ",above", ",left"].choose(rng).unwrap();
+                let support = format!("{},{}{side}", number(rng), number(rng));
+                flag(&mut args, "support", support);
+            }
+            if rng.random_bool(0.15) {
+                let surface = ["flat", "circle:0.5", "circle:-1", "circle:nan", "round"]
+                    .choose(rng)
+                    .unwrap();
+                flag(&mut args, "surface", surface.to_string());
+                if rng.random_bool(0.5) {
+                    let side = ["below", "above", "under"].choose(rng).unwrap();
+                    flag(&mut args, "surface-side", side.to_string());
+                }
+            }
         }
         "check" => args.push(scene),
         "ik" => {
-            let modules = ["0", "1", "11", "2000", "100001", "x"]
-                .choose(rng)
-                .unwrap();
+            let modules = ["0", "1", "11", "2000", "100001", "x"].choose(rng).unwrap();
             flag(&mut args, "modules", modules.to_string());
             if rng.random_bool(0.7) {
                 for name in ["delta", "phi"] {

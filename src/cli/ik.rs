@@ -89,7 +89,7 @@ struct Violation {
 }
 
 fn error(flags: &str, message: impl ToString) -> CliError {
-    CliError::Ik(flags.to_string(), message.to_string())
+    CliError::Flags(flags.to_string(), message.to_string())
 }
 
 /// The curve's end conditions from the flags: `(delta, phi, the flags that gave them, a

@@ -22,8 +22,9 @@ pub enum CliError {
     Shape(#[from] crate::model::ShapeError),
     #[error("{0}: {1}")]
     ShapeFlags(String, crate::model::ShapeError),
+    /// Flags (named) whose values cannot be used, and why.
     #[error("{0}: {1}")]
-    Ik(String, String),
+    Flags(String, String),
     #[error(transparent)]
     Scene(#[from] crate::scene::SceneError),
     #[error("cannot write the output: {0}")]

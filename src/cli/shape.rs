@@ -1,3 +1,5 @@
+mod contact;
+
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -33,6 +35,18 @@ pub struct ShapeArgs {
     /// Space the points equally in arc length instead of in local x.
     #[arg(long)]
     uniform_arc_length: bool,
+    /// A frictionless roller support at local (X, Y), 0 < X < span; repeat for more. With
+    /// SIDE (below or above: where the obstacle is) the JSON says whether its reaction
+    /// pushes. Koh-Liu: the paper's Eq. 21 family; cubic: the clamped cubic spline.
+    #[arg(long, value_name = "X,Y[,SIDE]", allow_hyphen_values = true)]
+    support: Vec<String>,
+    /// The object lies on a surface from the clamp on, then leaves it: flat (the local x
+    /// axis) or circle:R (a circle of radius R tangent to it at the clamp).
+    #[arg(long, value_name = "flat|circle:R")]
+    surface: Option<String>,
+    /// Which side of the object the surface is on: below (default) or above.
+    #[arg(long, value_name = "SIDE")]
+    surface_side: Option<String>,
     /// Print one JSON object instead of the readable report.
     #[arg(long)]
     json: bool,
@@ -71,6 +85,15 @@ struct ShapeReport {
     points: Vec<[f64; 2]>,
     loads: LoadReport,
     stability: Option<StabilityReport>,
+    /// With `--support`: each support's reaction and contact state.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    supports: Option<Vec<contact::SupportReport>>,
+    /// With a SIDE for every support: whether every reaction pushes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    contact_valid: Option<bool>,
+    /// With `--surface`: where and how the object lies on it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    surface: Option<contact::SurfaceReport>,
 }
 
 fn model_name<S: serde::Serializer>(model: &ModelKind, s: S) -> Result<S::Ok, S::Error> {
@@ -88,7 +111,9 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
         )
     };
     let samples = args.samples as usize;
+    let in_contact = !args.support.is_empty() || args.surface.is_some();
     let (report, spacing) = match args.model {
+        _ if in_contact => (contact::report(args)?, Spacing::UniformX),
         ModelKind::KohLiu => (
             beam_report(args, BeamModel::KohLiu).map_err(flags)?,
             spacing(args),
@@ -131,6 +156,9 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
                         elastica::Stability::Stable { .. } => None,
                     },
                 }),
+                supports: None,
+                contact_valid: None,
+                surface: None,
             };
             (report, Spacing::UniformArcLength)
         }
@@ -206,6 +234,9 @@ fn beam_report(args: &ShapeArgs, model: BeamModel) -> Result<ShapeReport, ShapeE
             tip_moment: m1,
         },
         stability: None,
+        supports: None,
+        contact_valid: None,
+        surface: None,
     })
 }
 
@@ -239,6 +270,7 @@ fn print_report(out: &mut impl Write, r: &ShapeReport, spacing: Spacing) -> std:
         "  free end     force ({:.6}, {:.6}), moment {:.6}",
         l.tip_force[0], l.tip_force[1], l.tip_moment
     )?;
+    contact::print(out, r)?;
     if let Some(st) = &r.stability {
         match st.conjugate_point {
             None => writeln!(out, "  stability    stable (no conjugate point)")?,
