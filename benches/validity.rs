@@ -116,6 +116,27 @@ fn curved_slot(c: &mut Criterion) {
     });
 }
 
+/// A state check with the elastica (hook-peg: its shape solve, 64 samples, the scene's
+/// three obstacles), and with `require_stable` (the conjugate-point test added).
+fn elastica_state(c: &mut Criterion) {
+    let text = std::fs::read_to_string("scenes/hook-peg.toml").unwrap();
+    let mut group = c.benchmark_group("validity/state_elastica");
+    for (name, extra) in [("free", ""), ("stable_only", "require_stable = true\n")] {
+        let text = text.replacen("[object]\n", &format!("[object]\n{extra}"), 1);
+        let scene = Scene::parse(Path::new("hook-peg.toml"), &text).unwrap();
+        let queries = states(&scene, 512);
+        let mut checker = ValidityChecker::new(&scene).unwrap();
+        let mut i = 0;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                i += 1;
+                black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
+            })
+        });
+    }
+    group.finish();
+}
+
 /// Loading a scene with one wavy non-convex polygon of `n` vertices (parsing, the
 /// simplicity check and the index).
 fn polygon_load(c: &mut Criterion) {
@@ -146,6 +167,7 @@ criterion_group!(
     state_check,
     motion_check,
     curved_slot,
+    elastica_state,
     polygon_load
 );
 criterion_main!(benches);

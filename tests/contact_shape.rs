@@ -202,3 +202,50 @@ fn bad_contact_input_names_the_flag() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// An inextensible object on a flat surface it never touches (phi = 0, delta > 0: the
+/// free beam stays above) is the free beam, whatever its deflection; the span solve once
+/// refused spans shorter than delta ("did not converge in 0 iterations") for both
+/// families. No input of the sweep may end in a "please report" failure.
+#[test]
+fn surface_span_may_be_shorter_than_the_deflection() {
+    use beamplan::beam::{Beam, BeamModel};
+    use beamplan_contacts::{
+        ContactError, ObstacleSide, Shape, Surface, SurfaceBeam, SurfaceFamily,
+    };
+    for (family, model) in [
+        (SurfaceFamily::Cubic, BeamModel::Cubic),
+        (SurfaceFamily::Fourier, BeamModel::KohLiu),
+    ] {
+        let on = SurfaceBeam::new(Surface::Flat, ObstacleSide::Below, family, 1.0, false).unwrap();
+        for k in 1..=18 {
+            let delta = 0.05 * k as f64;
+            let free = Beam::new(model, 1.0, false)
+                .unwrap()
+                .shape(delta, 0.0)
+                .unwrap();
+            let lying = on
+                .shape(delta, 0.0)
+                .unwrap_or_else(|e| panic!("{family:?} delta {delta}: {e}"));
+            assert!(
+                close(lying.span(), free.span(), 1e-9),
+                "{family:?} {delta}: {} vs {}",
+                lying.span(),
+                free.span()
+            );
+            assert!(!lying.contact_active());
+        }
+        for k in 0..200 {
+            let (delta, phi) = (
+                -0.9 + 0.009 * k as f64,
+                -1.2 + 0.012 * ((k * 37) % 200) as f64,
+            );
+            if let Err(e) = on.shape(delta, phi) {
+                assert!(
+                    !matches!(e, ContactError::SpanSolveFailed { .. }),
+                    "{family:?} ({delta}, {phi}): {e}"
+                );
+            }
+        }
+    }
+}

@@ -261,3 +261,37 @@ fn a_wall_thinner_than_the_resolution_slips_past_discrete_checks_only() {
     let b = slipped.expect("some motion's states straddle the wall");
     assert!(discrete.certify(&a, &b).is_err());
 }
+
+/// An elastica motion through end conditions with no equilibrium has an infinite bound:
+/// certification once divided by it and looped without advancing (only a deadline ended
+/// it). It now ends at once, uncertified, and the recheck does not try `inf / spacing`
+/// states.
+#[test]
+fn certify_ends_on_an_infinite_bound() {
+    let text = "name = \"open\"\n[workspace]\nbounds = [[-5, -5], [5, 5]]\n[object]\nlength = 1\nmodel = \"elastica\"\ndelta = [-0.9, 0.9]\nphi = [-3, 3]\n[query]\nstart = [0, 0, 0, -0.85, 0.1]\ngoal = [0, 0, 0, -0.85, 0.1]\n";
+    let scene = Scene::parse(std::path::Path::new("open.toml"), text).unwrap();
+    let model = scene.object.model().unwrap();
+    let space = scene.space();
+    let a = scene.start;
+    // A valid end whose motion from `a` crosses end conditions with no equilibrium.
+    let b = (0..40)
+        .map(|k| Config {
+            delta: -0.8 + 0.01 * (k % 8) as f64,
+            phi: 1.0 + 0.1 * (k / 8) as f64,
+            ..a
+        })
+        .find(|b| {
+            model.energy(b).is_ok()
+                && (1..8).any(|i| {
+                    model
+                        .energy(&space.interpolate(&a, b, i as f64 / 8.0))
+                        .is_err()
+                })
+        })
+        .expect("a motion through a gap in the branch");
+    let mut checker = ValidityChecker::new(&scene).unwrap();
+    assert!(!checker.displacement_bound(&a, &b).is_finite());
+    assert!(checker.certify(&a, &b).is_err());
+    let fault = beamplan::validity::recheck_path(&scene, &[a, b, a], 0.001).unwrap_err();
+    assert!(fault.to_string().contains("motion 0"), "{fault}");
+}

@@ -198,7 +198,10 @@ fn robot_scenes_check_motions_discretely_and_refuse_certification() {
     let scene = scene.to_str().unwrap();
     let (code, out) = beamplan_in(&dir, &["plan", scene, "--motion-check", "certified"]);
     assert_eq!(code, 2, "{out}");
-    assert!(out.contains("motion_check = \"discrete\""), "{out}");
+    assert!(
+        out.contains("--motion-check discrete") && out.contains("robot-window.toml"),
+        "{out}"
+    );
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_beamplan"))
         .args(["check", scene])
         .output()
@@ -208,10 +211,23 @@ fn robot_scenes_check_motions_discretely_and_refuse_certification() {
     assert!(described.contains("robot: 11 modules"), "{described}");
     let (code, out) = beamplan_in(
         &dir,
-        &["plan", scene, "--json", "p.json", "--record-chain", "5"],
+        &[
+            "plan",
+            scene,
+            "--json",
+            "p.json",
+            "--rrd",
+            "r.rrd",
+            "--record-chain",
+            "5",
+        ],
     );
     assert_eq!(code, 0, "{out}");
-    assert!(dir.join("p.json").exists());
+    assert!(dir.join("p.json").exists() && dir.join("r.rrd").exists());
+    // A chain drawn into no recording is refused, not ignored.
+    let (code, out) = beamplan_in(&dir, &["plan", scene, "--record-chain", "5"]);
+    assert_eq!(code, 2, "{out}");
+    assert!(out.contains("--record-chain"), "{out}");
 }
 
 fn parse(robot: &str, planner: &str) -> Result<Scene, String> {

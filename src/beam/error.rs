@@ -47,6 +47,11 @@ pub enum ShapeError {
         next = index + 1
     )]
     DegeneratePolyline { index: usize },
+    #[error(
+        "the equilibrium is unstable (a conjugate point at arc length {conjugate_point:.6}): \
+         require_stable rejects it; choose other end conditions or drop require_stable"
+    )]
+    Unstable { conjugate_point: f64 },
     #[error("the robot's chain: {0}")]
     Chain(String),
     #[error(

@@ -77,6 +77,12 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
         o.phi.min,
         o.phi.max
     )?;
+    if o.require_stable {
+        writeln!(
+            out,
+            "stability: unstable equilibria are invalid (require_stable)"
+        )?;
+    }
     if let Some(r) = &o.robot {
         let limit = r.joint_limit.map_or("no joint limit".to_string(), |b| {
             format!("joints within +-{b} rad")

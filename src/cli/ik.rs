@@ -125,6 +125,18 @@ fn end_conditions(args: &IkArgs) -> Result<(f64, f64, String, Option<f64>), CliE
 }
 
 pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
+    let limit = match args.joint_limit {
+        None => None,
+        Some(b) if b > 0.0 && b <= std::f64::consts::PI => {
+            Some(JointLimit::symmetric(b).map_err(|e| error(&format!("--joint-limit {b}"), e))?)
+        }
+        Some(b) => {
+            return Err(error(
+                &format!("--joint-limit {b}"),
+                "give the largest joint angle in radians, 0 < B <= pi",
+            ));
+        }
+    };
     let (delta, phi, flags, target_x) = end_conditions(args)?;
     let mut length = args.length;
     if let (Some(x), true) = (target_x, args.extensible) {
@@ -166,16 +178,13 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
         },
         overrun: Overrun::ExtendTangent,
     };
-    let fit = chainfit::fit_chain(&curve, args.modules as usize, options)
-        .map_err(|e| error(&flags, e))?;
-    let violations = match args.joint_limit {
-        None => Vec::new(),
-        Some(b) => {
-            let limit =
-                JointLimit::symmetric(b).map_err(|e| error(&format!("--joint-limit {b}"), e))?;
-            fit.chain.uniform_limit_violations(limit)
-        }
+    let fit_flags = match args.module_length {
+        None => format!("{flags} --modules {}", args.modules),
+        Some(l) => format!("{flags} --modules {} --module-length {l}", args.modules),
     };
+    let fit = chainfit::fit_chain(&curve, args.modules as usize, options)
+        .map_err(|e| error(&fit_flags, e))?;
+    let violations = limit.map_or_else(Vec::new, |l| fit.chain.uniform_limit_violations(l));
     let report = report(args.model, (delta, phi, span), &fit, &violations);
     write(&report, args.json)?;
     if violations.is_empty() {

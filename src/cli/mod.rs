@@ -83,6 +83,21 @@ enum Command {
     Ik(ik::IkArgs),
 }
 
+/// A robot's motions are checked discretely only: the refusal of any other mode, naming
+/// the scene and the mode.
+fn refuse_robot_certification(
+    scene: &crate::scene::Scene,
+    mode: crate::settings::MotionCheck,
+) -> Result<(), CliError> {
+    if scene.object.robot.is_some() && mode != crate::settings::MotionCheck::Discrete {
+        return Err(CliError::Flags(
+            format!("{} with --motion-check {}", scene.path.display(), mode.name()),
+            "a robot's motions are checked discretely only (its joints slide along the curve as it deforms, and no displacement bound is derived for them): use --motion-check discrete".into(),
+        ));
+    }
+    Ok(())
+}
+
 /// The default shipped scene, built in so that `beamplan` works from any directory.
 pub const DEFAULT_SCENE: (&str, &str) = (
     "scenes/wall-gap.toml",

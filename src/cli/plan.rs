@@ -106,6 +106,13 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
         motion_check: args.motion_check.unwrap_or(scene.planner.motion_check),
         range: args.range.map(|r| range_for(scene, r)).transpose()?,
     };
+    super::refuse_robot_certification(scene, request.motion_check)?;
+    if args.record_chain.is_some() && args.rrd.is_none() && !args.spawn && args.connect.is_none() {
+        return Err(CliError::Flags(
+            "--record-chain".into(),
+            "draws into a recording: give --rrd FILE, --spawn or --connect too".into(),
+        ));
+    }
     for file in args.json.iter().chain(&args.rrd) {
         check_writable(file).map_err(|e| CliError::Write(file.clone(), e))?;
     }

@@ -111,6 +111,12 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
         )
     };
     let samples = args.samples as usize;
+    if args.surface_side.is_some() && args.surface.is_none() {
+        return Err(CliError::Flags(
+            "--surface-side".into(),
+            "says which side a surface is on: give --surface too".into(),
+        ));
+    }
     let in_contact = !args.support.is_empty() || args.surface.is_some();
     let (report, spacing) = match args.model {
         _ if in_contact => (contact::report(args)?, Spacing::UniformX),

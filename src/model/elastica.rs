@@ -21,11 +21,23 @@ const MAX_SPLITS: u32 = 6;
 /// The factor on the crate's measured travel (see the module's docs).
 pub const EXTRA_SAFETY: f64 = 1.5;
 
+/// `Ok` when `rod` is a stable equilibrium, else why not.
+fn stable(rod: &elastica::Elastica) -> Result<(), ShapeError> {
+    match rod.stability()? {
+        elastica::Stability::Stable { .. } => Ok(()),
+        elastica::Stability::Unstable { conjugate_point } => Err(ShapeError::Unstable {
+            conjugate_point: conjugate_point * rod.length(),
+        }),
+    }
+}
+
 /// The free-end elastica of one object.
 #[derive(Debug, Clone, Copy)]
 pub struct ElasticaModel {
     length: f64,
     samples: usize,
+    /// Unstable equilibria have no shape (the scene's `require_stable`).
+    require_stable: bool,
 }
 
 impl ElasticaModel {
@@ -34,7 +46,24 @@ impl ElasticaModel {
     pub fn new(length: f64, samples: usize) -> Result<ElasticaModel, ShapeError> {
         // A solve of the straight rod checks the inputs the way every later solve will.
         elastica::free_end(length, 0.0, 0.0, samples)?;
-        Ok(ElasticaModel { length, samples })
+        Ok(ElasticaModel {
+            length,
+            samples,
+            require_stable: false,
+        })
+    }
+
+    /// The same model, giving unstable equilibria no shape ([`ShapeError::Unstable`]):
+    /// every state it accepts is a strict local minimum of the energy (no conjugate point).
+    pub fn stable_only(self) -> ElasticaModel {
+        ElasticaModel {
+            require_stable: true,
+            ..self
+        }
+    }
+
+    pub fn requires_stability(&self) -> bool {
+        self.require_stable
     }
 
     /// The solved rod of `q`'s deformation, at the model's sample count. Every use of the
@@ -44,12 +73,11 @@ impl ElasticaModel {
     /// # Errors
     /// No equilibrium on the branch, or an unreachable `delta`.
     pub fn solve(&self, q: &Config) -> Result<elastica::Elastica, ShapeError> {
-        Ok(elastica::free_end(
-            self.length,
-            q.delta,
-            q.phi,
-            self.samples,
-        )?)
+        let rod = elastica::free_end(self.length, q.delta, q.phi, self.samples)?;
+        if self.require_stable {
+            stable(&rod)?;
+        }
+        Ok(rod)
     }
 
     /// The bound of the change from `a` to `b`, split into parts where the quadratic model
@@ -132,5 +160,33 @@ impl ShapeModel for ElasticaModel {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The crate's known unstable free-end equilibrium (end loads a1 = 0, a3 = 40: off the
+    /// branch the solver follows) has no shape for a stable-only model; the branch's do.
+    #[test]
+    fn unstable_equilibria_are_refused() {
+        let unstable = elastica::free_end_from_loads(1.0, 0.0, 40.0, 64).unwrap();
+        let err = stable(&unstable).unwrap_err();
+        assert!(
+            matches!(err, ShapeError::Unstable { conjugate_point } if conjugate_point > 0.0 && conjugate_point < 1.0),
+            "{err}"
+        );
+        assert!(err.to_string().contains("unstable"));
+        let model = ElasticaModel::new(1.0, 64).unwrap().stable_only();
+        let q = Config {
+            x: 0.0,
+            y: 0.0,
+            theta: 0.0,
+            delta: 0.3,
+            phi: 2.0,
+        };
+        assert!(model.requires_stability());
+        stable(&model.solve(&q).unwrap()).unwrap();
     }
 }

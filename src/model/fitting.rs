@@ -64,6 +64,8 @@ impl Curve for BeamCurve {
         self.arc_length
     }
 
+    /// At least one ulp ahead (so the fitter always advances): beyond `turn` by at most
+    /// the turning over one ulp of `u`.
     fn turn_limit(&self, u: f64, turn: f64) -> f64 {
         if self.turn_rate > 0.0 {
             (u + turn / self.turn_rate).max(u.next_up()).min(1.0)
@@ -119,6 +121,8 @@ impl Curve for ElasticaCurve {
     }
 
     /// `|d theta / du| = length |kappa| <= length max|kappa|`.
+    /// At least one ulp ahead (so the fitter always advances): beyond `turn` by at most
+    /// the turning over one ulp of `u`.
     fn turn_limit(&self, u: f64, turn: f64) -> f64 {
         if self.turn_rate > 0.0 {
             (u + turn / self.turn_rate).max(u.next_up()).min(1.0)

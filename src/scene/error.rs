@@ -47,6 +47,10 @@ pub enum Problem {
     #[error("{0}")]
     Shape(#[from] crate::model::ShapeError),
     #[error(
+        "needs model = \"elastica\": only the exact rod has a stability test (the beams are minimisers of their own energy)"
+    )]
+    StabilityNeedsElastica,
+    #[error(
         "the seeds {seed} and on for {runs} runs pass the largest seed (18446744073709551615); use a smaller --seed or fewer --runs"
     )]
     SeedOverflow { seed: u64, runs: u64 },

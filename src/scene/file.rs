@@ -75,6 +75,7 @@ struct ObjectFile {
     samples: Option<Spanned<i64>>,
     delta: Numbers,
     phi: Numbers,
+    require_stable: Option<Spanned<bool>>,
 }
 
 #[derive(Deserialize)]
@@ -331,6 +332,17 @@ fn object(
         delta,
         phi,
         robot: robot_file.map(|r| robot(src, r)).transpose()?,
+        require_stable: match &o.require_stable {
+            Some(r) if *r.get_ref() && model != ModelKind::Elastica => {
+                return Err(src.error(
+                    r.span(),
+                    "object.require_stable",
+                    Problem::StabilityNeedsElastica,
+                ));
+            }
+            Some(r) => *r.get_ref(),
+            None => false,
+        },
     };
     let built = spec.model().map_err(|e| {
         let (key, span) = match (&e, &o.model) {

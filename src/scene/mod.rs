@@ -34,6 +34,8 @@ pub struct ObjectSpec {
     pub phi: Interval,
     /// Plan a hyper-redundant robot fitted onto the curve instead of the curve itself.
     pub robot: Option<RobotSpec>,
+    /// Unstable equilibria are invalid states (the elastica).
+    pub require_stable: bool,
 }
 
 /// The scene's `[robot]` table: equal rigid modules (width `2 radius`, round ends)
@@ -53,7 +55,13 @@ impl ObjectSpec {
     /// # Errors
     /// When the model cannot be built (a loaded scene's always can).
     pub fn model(&self) -> Result<ObjectModel, ShapeError> {
-        let curve = ObjectModel::new(self.model, self.length, self.extensible, self.samples)?;
+        let curve = match ObjectModel::new(self.model, self.length, self.extensible, self.samples)?
+        {
+            ObjectModel::Elastica(m) if self.require_stable => {
+                ObjectModel::Elastica(m.stable_only())
+            }
+            curve => curve,
+        };
         match self.robot {
             None => Ok(curve),
             Some(r) => Ok(ObjectModel::Chain(Box::new(ChainModel::new(

@@ -140,6 +140,16 @@ pub enum ContactError {
         /// The object's arc length.
         length: f64,
     },
+    /// Inextensible on a surface: no span gives the object's arc length.
+    #[error(
+        "no span gives arc length {length} with these end conditions on the surface (the \
+         wrapped and free parts are longer than the object at every admissible span); \
+         change delta/phi, the surface, or make the object extensible"
+    )]
+    SurfaceSpanUnreachable {
+        /// The object's arc length.
+        length: f64,
+    },
     /// The span solve did not converge (never observed).
     #[error(
         "the span solve did not converge in {iterations} iterations (residual {residual:e}); \

@@ -197,18 +197,18 @@ pub fn free_end(
 }
 
 /// The end state `[x, y, c, s, k, theta]` of a recorded integration (its last step
-/// evaluated at its end, bit for bit what the integrator returned).
+/// evaluated at its end with [`taylor::estrin`], bit for bit what the integrator returned).
 pub(crate) fn end_state(rec: &Recorder) -> [f64; 6] {
     let Some(last) = rec.steps.last() else {
         return [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
     };
-    let theta = taylor::horner(&last.series[2], last.h);
+    let theta = taylor::estrin(&last.series[2], last.h);
     [
-        taylor::horner(&last.series[0], last.h),
-        taylor::horner(&last.series[1], last.h),
+        taylor::estrin(&last.series[0], last.h),
+        taylor::estrin(&last.series[1], last.h),
         theta.cos(),
         theta.sin(),
-        taylor::horner(&last.series[3], last.h),
+        taylor::estrin(&last.series[3], last.h),
         theta,
     ]
 }

@@ -95,34 +95,50 @@ fn solve_lambda(
     let d = delta / span;
     let lambda_bound = (length / span + d.abs() + 0.37 * slope.abs()) / 4.0;
     let probe = AnalyticBeam::new(BeamModel::KohLiu, span, delta, slope, lambda_bound)?;
+    // Newton's stopping steps (minimiser, roots). Both iterations converge
+    // quadratically, so after a step below 1e-10 the error is far below rounding: the
+    // seed stops there, one iteration earlier than the library's analytic beam.
+    let stop = if level.is_some() {
+        [1e-10, 1e-10]
+    } else {
+        [1e-15, 1e-14]
+    };
     let level = level.unwrap_or_else(|| (2 * probe.panels()).trailing_zeros().min(9) as usize);
     let table = &TABLES[level];
-    let arc = |lambda: f64| -> (f64, f64, f64) {
+    // The arc length and its first two derivatives in lambda; each caller sums only
+    // what it uses (the same expressions, so the same bits as one joint sum).
+    let arc = |lambda: f64, want: [bool; 3]| -> (f64, f64, f64) {
         let (mut l, mut dl, mut ddl) = (0.0, 0.0, 0.0);
         for r in &table.rows {
             let q = r[9];
             let p = d * r[3] + slope * r[6] + lambda * q;
             let g = (1.0 + p * p).sqrt();
-            l += r[1] * g;
-            dl += r[1] * p * q / g;
-            ddl += r[1] * q * q / (g * g * g);
+            if want[0] {
+                l += r[1] * g;
+            }
+            if want[1] {
+                dl += r[1] * p * q / g;
+            }
+            if want[2] {
+                ddl += r[1] * q * q / (g * g * g);
+            }
         }
         (span * l, span * dl, span * ddl)
     };
     // Minimiser of the convex l(lambda): Newton on l'(lambda), l'' > 0.
     let mut lam = 0.0;
     for _ in 0..100 {
-        let (_, d1, d2) = arc(lam);
+        let (_, d1, d2) = arc(lam, [false, true, true]);
         let step = d1 / d2;
         if !step.is_finite() {
             break;
         }
         lam -= step;
-        if step.abs() <= 1e-15 * (1.0 + lam.abs()) {
+        if step.abs() <= stop[0] * (1.0 + lam.abs()) {
             break;
         }
     }
-    let (l_min, _, _) = arc(lam);
+    let (l_min, _, _) = arc(lam, [true, false, false]);
     if l_min.is_nan() || l_min > length {
         return Err(ElasticaError::NoAnalyticHeld {
             reason: format!(
@@ -137,13 +153,13 @@ fn solve_lambda(
         let mut x = lam + sign * 2.0 * lambda_bound.max(lam.abs());
         let mut converged = false;
         for _ in 0..200 {
-            let (l, d1, _) = arc(x);
+            let (l, d1, _) = arc(x, [true, true, false]);
             let step = (l - length) / d1;
             if !step.is_finite() {
                 break;
             }
             x -= step;
-            if step.abs() <= 1e-14 * (1.0 + x.abs()) {
+            if step.abs() <= stop[1] * (1.0 + x.abs()) {
                 converged = true;
                 break;
             }

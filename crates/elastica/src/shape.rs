@@ -59,17 +59,28 @@ pub struct Elastica {
     pub(crate) residual: f64,
 }
 
+/// [`taylor::horner`] of two series at the same `t`, side by side.
+#[inline]
+fn horner2(a: &taylor::Series, b: &taylor::Series, t: f64) -> [f64; 2] {
+    let mut v = [a[taylor::ORDER], b[taylor::ORDER]];
+    for n in (0..taylor::ORDER).rev() {
+        v = [v[0] * t + a[n], v[1] * t + b[n]];
+    }
+    v
+}
+
 impl Elastica {
     /// Assembles a shape from a converged integration (`steps` on the unit rod).
     pub(crate) fn build(
         length: f64,
         variant: Variant,
         wrench: [f64; 3],
-        steps: Vec<DenseStep>,
+        mut steps: Vec<DenseStep>,
         end: [f64; 6],
         samples: usize,
         (iterations, residual): (usize, f64),
     ) -> Elastica {
+        steps.shrink_to_fit();
         let mut points = Vec::with_capacity(samples);
         let last = (samples - 1) as f64;
         let mut j = 0;
@@ -79,21 +90,26 @@ impl Elastica {
                 j += 1;
             }
             let st = &steps[j];
-            let t = s - st.s0;
-            points.push(Point2::new(
-                length * taylor::horner(&st.series[0], t),
-                length * taylor::horner(&st.series[1], t),
-            ));
+            let [x, y] = horner2(&st.series[0], &st.series[1], s - st.s0);
+            points.push(Point2::new(length * x, length * y));
         }
         points.push(Point2::new(length * end[X], length * end[Y]));
         points[0] = Point2::origin();
         let force = wrench[1].hypot(wrench[2]);
         let mut sampled: f64 = 0.0;
         for st in &steps {
-            for q in 0..=8 {
-                let t = st.h * q as f64 / 8.0;
-                sampled = sampled.max(taylor::horner(&st.series[3], t).abs());
+            // |kappa| at t = h q / 8, q = 0..=8 (Horner side by side for q = 1..=8).
+            let k = &st.series[3];
+            let ts: [f64; 8] = std::array::from_fn(|q| st.h * (q + 1) as f64 / 8.0);
+            let mut v = [k[taylor::ORDER]; 8];
+            for n in (0..taylor::ORDER).rev() {
+                for (v, &t) in v.iter_mut().zip(&ts) {
+                    *v = *v * t + k[n];
+                }
             }
+            sampled = v
+                .iter()
+                .fold(sampled.max(k[0].abs()), |m, v| m.max(v.abs()));
         }
         let between = sampled + steps.iter().fold(0.0f64, |m, st| m.max(st.h)) / 16.0 * force;
         let first_integral = (wrench[0] * wrench[0] - 2.0 * wrench[1] + 2.0 * force)

@@ -49,9 +49,8 @@ fn eval<const M: usize>(var: &[[Series; 4]; M], t: f64, rows: &[usize]) -> [[f64
     let mut m = [[0.0; 3]; 3];
     for (i, &r) in rows.iter().enumerate() {
         for (j, col) in var.iter().enumerate() {
-            // Trailing zero coefficients (truncated variational series) are skipped.
             let c = &col[r];
-            let top = c.iter().rposition(|&v| v != 0.0).unwrap_or(0);
+            let top = top_order(c);
             let mut v = c[top];
             for n in (0..top).rev() {
                 v = v * t + c[n];
@@ -62,16 +61,54 @@ fn eval<const M: usize>(var: &[[Series; 4]; M], t: f64, rows: &[usize]) -> [[f64
     m
 }
 
+/// The highest nonzero coefficient (trailing zero coefficients of truncated variational
+/// series are skipped).
+#[inline]
+fn top_order(c: &Series) -> usize {
+    c.iter().rposition(|&v| v != 0.0).unwrap_or(0)
+}
+
 fn determinant<const M: usize>(var: &[[Series; 4]; M], t: f64) -> f64 {
     if M == 2 {
         let m = eval(var, t, &[DY, DT]);
         det(&Matrix2::new(m[0][0], m[0][1], m[1][0], m[1][1]))
     } else {
         let m = eval(var, t, &[DX, DY, DT]);
-        det(&Matrix3::new(
-            m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
-        ))
+        det3(&m)
     }
+}
+
+#[inline]
+fn det3(m: &[[f64; 3]; 3]) -> f64 {
+    det(&Matrix3::new(
+        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
+    ))
+}
+
+/// `D` at the [`SCAN`] points `h q / SCAN`, `q = 1..=SCAN`, of one step, bit for bit as
+/// [`determinant`] at each point (the same Horner recurrences, run side by side).
+fn determinants_of_step<const M: usize>(var: &[[Series; 4]; M], h: f64) -> [f64; SCAN] {
+    let ts: [f64; SCAN] = std::array::from_fn(|q| h * (q + 1) as f64 / SCAN as f64);
+    if M != 3 {
+        return ts.map(|t| determinant(var, t));
+    }
+    let mut m = [[[0.0; 3]; 3]; SCAN];
+    for (i, &r) in [DX, DY, DT].iter().enumerate() {
+        for (j, col) in var.iter().enumerate() {
+            let c = &col[r];
+            let top = top_order(c);
+            let mut v = [c[top]; SCAN];
+            for n in (0..top).rev() {
+                for (v, &t) in v.iter_mut().zip(&ts) {
+                    *v = *v * t + c[n];
+                }
+            }
+            for (mq, &v) in m.iter_mut().zip(&v) {
+                mq[i][j] = v;
+            }
+        }
+    }
+    m.map(|mq| det3(&mq))
 }
 
 /// Scans `D` along the recorded steps; returns the first `s` with `D(s) <= 0` (refined
@@ -80,9 +117,9 @@ fn scan<const M: usize>(rec: &FullRecorder<M>) -> (Option<f64>, f64) {
     let mut last = 0.0;
     for (s0, h, _, var) in &rec.steps {
         let mut lo = 0.0;
-        for q in 1..=SCAN {
+        let ds = determinants_of_step(var, *h);
+        for (q, &d) in (1..=SCAN).zip(&ds) {
             let t = h * q as f64 / SCAN as f64;
-            let d = determinant(var, t);
             if d.is_nan() || d <= 0.0 {
                 let mut hi = t;
                 for _ in 0..60 {
@@ -113,13 +150,11 @@ impl<const M: usize> Observer<M> for DetScan {
         if !self.positive {
             return;
         }
-        for q in 1..=SCAN {
-            let t = d.h * q as f64 / SCAN as f64;
-            let v = determinant(d.var, t);
-            if v.is_nan() || v <= 0.0 {
-                self.positive = false;
-                return;
-            }
+        if determinants_of_step(d.var, d.h)
+            .iter()
+            .any(|&v| v.is_nan() || v <= 0.0)
+        {
+            self.positive = false;
         }
     }
 }

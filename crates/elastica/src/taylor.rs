@@ -95,15 +95,24 @@ pub(crate) fn horner(c: &Series, t: f64) -> f64 {
     v
 }
 
-/// [`horner`] for a series whose coefficients above `order` are zero.
+/// A step's series at `t` by Estrin's scheme (powers `t^2, t^4, t^8, t^16`): the same
+/// polynomial as [`horner`] with a quarter of its latency, for the state carried from
+/// step to step (the integrator's critical path). [`end_state`](crate::free_end) reads
+/// the recorded end with it, bit for bit.
 #[inline(always)]
-fn horner_to(c: &Series, t: f64, order: usize) -> f64 {
-    let top = order.min(ORDER);
-    let mut v = c[top];
-    for n in (0..top).rev() {
-        v = v * t + c[n];
-    }
-    v
+pub(crate) fn estrin(c: &Series, t: f64) -> f64 {
+    const _: () = assert!(ORDER == 16);
+    let t2 = t * t;
+    let t4 = t2 * t2;
+    let t8 = t4 * t4;
+    let p = |i: usize| c[i] + c[i + 1] * t;
+    let q0 = p(0) + p(2) * t2;
+    let q1 = p(4) + p(6) * t2;
+    let q2 = p(8) + p(10) * t2;
+    let q3 = p(12) + p(14) * t2;
+    let r0 = q0 + q1 * t4;
+    let r1 = q2 + q3 * t4;
+    (r0 + r1 * t8) + c[16] * (t8 * t8)
 }
 
 /// Hands every step to two observers.
@@ -181,7 +190,12 @@ pub(crate) fn integrate_with<const M: usize, const WITH_DX: bool, const VAR_ORDE
     }
     let mut base = [[0.0; NCOEF]; 6];
     let mut vs = [[[0.0; NCOEF]; 4]; M];
-    let mut mu2 = [0.0; NCOEF];
+    let mut work = Work::<M> {
+        sc_rev: [[0.0; 2]; NCOEF],
+        mcs_rev: [[0.0; 4]; NCOEF],
+        dt: [[0.0; M]; NCOEF],
+    };
+    let ln_tolerance = tolerance.ln();
     let mut s0 = 0.0;
     for _ in 0..MAX_STEPS {
         for (b, &v) in base.iter_mut().zip(&state) {
@@ -192,56 +206,16 @@ pub(crate) fn integrate_with<const M: usize, const WITH_DX: bool, const VAR_ORDE
                 c[0] = x;
             }
         }
-        for n in 0..ORDER {
-            let inv = INV[n];
-            let (cn, sn, kn) = (base[C][n], base[S][n], base[K][n]);
-            mu2[n] = a2 * cn + a3 * sn;
-            // All Cauchy products of order n in one pass (independent accumulators).
-            let (mut ks, mut kc) = (0.0, 0.0);
-            let mut acc = [[0.0; 3]; M];
-            let kk = &base[K][..=n];
-            let ss = &base[S][..=n];
-            let cc = &base[C][..=n];
-            let mm = &mu2[..=n];
-            let with_var = n < VAR_ORDER;
-            for j in 0..=n {
-                let (kj, sr, cr) = (kk[j], ss[n - j], cc[n - j]);
-                ks += kj * sr;
-                kc += kj * cr;
-                if with_var {
-                    let mr = mm[n - j];
-                    for (a, col) in acc.iter_mut().zip(&vs) {
-                        let d = col[DT][j];
-                        a[0] += mr * d;
-                        if WITH_DX {
-                            a[1] += sr * d;
-                        }
-                        a[2] += cr * d;
-                    }
-                }
-            }
-            base[X][n + 1] = cn * inv;
-            base[Y][n + 1] = sn * inv;
-            base[T][n + 1] = kn * inv;
-            base[C][n + 1] = -ks * inv;
-            base[S][n + 1] = kc * inv;
-            base[K][n + 1] = (a3 * cn - a2 * sn) * inv;
-            if !with_var {
-                continue;
-            }
-            for ((col, &p), a) in vs.iter_mut().zip(&params).zip(&acc) {
-                let forcing = match p {
-                    2 => cn,
-                    1 => -sn,
-                    _ => 0.0,
-                };
-                col[DT][n + 1] = col[DK][n] * inv;
-                col[DK][n + 1] = (forcing - a[0]) * inv;
-                col[DX][n + 1] = -a[1] * inv;
-                col[DY][n + 1] = a[2] * inv;
-            }
+        // The orders one by one, unrolled (constant `n` in each copy: constant slice
+        // lengths and indices, no loop-carried memory round trips on the recursion).
+        macro_rules! orders {
+            ($($n:literal)*) => {
+                $(order::<M, WITH_DX, VAR_ORDER>($n, a2, a3, &params, &mut base, &mut vs, &mut work);)*
+            };
         }
-        let h_free = step_size(&base, tolerance);
+        const _: () = assert!(ORDER == 16);
+        orders!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+        let h_free = step_size(&base, ln_tolerance);
         let remaining = 1.0 - s0;
         let last = h_free >= remaining * (1.0 - 1e-12);
         let h = if last { remaining } else { h_free };
@@ -252,11 +226,11 @@ pub(crate) fn integrate_with<const M: usize, const WITH_DX: bool, const VAR_ORDE
             var: &vs,
         });
         for (v, b) in state.iter_mut().zip(&base) {
-            *v = horner(b, h);
+            *v = estrin(b, h);
         }
         for (v, col) in var.iter_mut().zip(&vs) {
             for (x, c) in v.iter_mut().zip(col) {
-                *x = horner_to(c, h, VAR_ORDER);
+                *x = estrin(c, h);
             }
         }
         if !state.iter().all(|v| v.is_finite()) {
@@ -274,22 +248,135 @@ pub(crate) fn integrate_with<const M: usize, const WITH_DX: bool, const VAR_ORDE
     })
 }
 
+/// Coefficient-major working copies of one step's series, stored in reverse
+/// (`rev[ORDER - m]` holds order `m`) so that every Cauchy product is a forward dot
+/// product of `base[K]` (or the columns' `dtheta`) with a slice of them.
+struct Work<const M: usize> {
+    /// `[s_, c]`.
+    sc_rev: [[f64; 2]; NCOEF],
+    /// `[mu2, c, s_, 0]`, `mu2 = a2 c + a3 s_`.
+    mcs_rev: [[f64; 4]; NCOEF],
+    /// `dtheta` of every column (forward order).
+    dt: [[f64; M]; NCOEF],
+}
+
+/// Coefficients of order `n + 1` of the base and of the columns from those up to `n`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn order<const M: usize, const WITH_DX: bool, const VAR_ORDER: usize>(
+    n: usize,
+    a2: f64,
+    a3: f64,
+    params: &[usize; M],
+    base: &mut [Series; 6],
+    vs: &mut [[Series; 4]; M],
+    work: &mut Work<M>,
+) {
+    let Work {
+        sc_rev,
+        mcs_rev,
+        dt,
+    } = work;
+    let inv = INV[n];
+    let (cn, sn, kn) = (base[C][n], base[S][n], base[K][n]);
+    sc_rev[ORDER - n] = [sn, cn];
+    let with_var = n < VAR_ORDER;
+    if with_var {
+        mcs_rev[ORDER - n] = [a2 * cn + a3 * sn, cn, sn, 0.0];
+        for (d, col) in dt[n].iter_mut().zip(vs.iter()) {
+            *d = col[DT][n];
+        }
+    }
+    // (k * s_)_n and (k * c)_n on [s_, c] pairs. The latency of the coefficient
+    // recursion is what limits the speed, so the terms are summed oldest first: term j
+    // uses the coefficients of orders j and n - j, so the pairs (j, n - j) are added
+    // from the middle out and the two terms with the newest coefficients (j = 0, n) last.
+    let kk = &base[K][..=n];
+    let rr = &sc_rev[ORDER - n..];
+    let term = |j: usize| [kk[j] * rr[j][0], kk[j] * rr[j][1]];
+    let pair = |j: usize| {
+        let (a, b) = (term(j), term(n - j));
+        [a[0] + b[0], a[1] + b[1]]
+    };
+    let (mut sum, top) = if n.is_multiple_of(2) {
+        (term(n / 2), n / 2)
+    } else {
+        (pair(n / 2), n / 2)
+    };
+    for j in (0..top).rev() {
+        let p = pair(j);
+        sum = [sum[0] + p[0], sum[1] + p[1]];
+    }
+    let [ks, kc] = sum;
+    base[X][n + 1] = cn * inv;
+    base[Y][n + 1] = sn * inv;
+    base[T][n + 1] = kn * inv;
+    base[C][n + 1] = -ks * inv;
+    base[S][n + 1] = kc * inv;
+    base[K][n + 1] = (a3 * cn - a2 * sn) * inv;
+    if !with_var {
+        return;
+    }
+    // Per column: (mu2 * dtheta)_n, (c * dtheta)_n, (s_ * dtheta)_n, the newest
+    // terms (j = 0 and j = n) last.
+    let dd = &dt[..=n];
+    let rr = &mcs_rev[ORDER - n..];
+    let mut acc = [[0.0f64; 4]; M];
+    let add = |d: &[f64; M], r: &[f64; 4], acc: &mut [[f64; 4]; M]| {
+        for (a, &dj) in acc.iter_mut().zip(d) {
+            a[0] += dj * r[0];
+            a[1] += dj * r[1];
+            if WITH_DX {
+                a[2] += dj * r[2];
+            }
+        }
+    };
+    if n > 0 {
+        for (d, r) in dd[1..n].iter().zip(&rr[1..n]) {
+            add(d, r, &mut acc);
+        }
+        let mut newest = [[0.0f64; 4]; M];
+        add(&dd[n], &rr[n], &mut newest);
+        add(&dd[0], &rr[0], &mut newest);
+        for (a, e) in acc.iter_mut().zip(&newest) {
+            for l in 0..3 {
+                a[l] += e[l];
+            }
+        }
+    } else {
+        add(&dd[0], &rr[0], &mut acc);
+    }
+    for ((col, &p), a) in vs.iter_mut().zip(params).zip(&acc) {
+        let forcing = match p {
+            2 => cn,
+            1 => -sn,
+            _ => 0.0,
+        };
+        col[DT][n + 1] = col[DK][n] * inv;
+        col[DK][n + 1] = (forcing - a[0]) * inv;
+        col[DX][n + 1] = -a[2] * inv;
+        col[DY][n + 1] = a[1] * inv;
+    }
+}
+
 /// Jorba-Zou step: `min over n in {ORDER-1, ORDER} of (tolerance / |x_n|)^(1/n)`, with
-/// `|x_n|` the largest coefficient of `c`, `s_` and `k / (1 + |k0|)`.
+/// `|x_n|` the largest coefficient of `c`, `s_` and `k / (1 + |k0|)`, evaluated as
+/// `exp(min (ln(tolerance) - ln |x_n|) / n)` (one `exp` and no division instead of two
+/// `powf` on the integrator's critical path).
 #[inline]
-fn step_size(base: &[Series; 6], tolerance: f64) -> f64 {
+fn step_size(base: &[Series; 6], ln_tolerance: f64) -> f64 {
     let kscale = 1.0 / (1.0 + base[K][0].abs());
-    let mut h = f64::INFINITY;
+    let mut e = f64::INFINITY;
     for n in [ORDER - 1, ORDER] {
         let m = base[C][n]
             .abs()
             .max(base[S][n].abs())
             .max(base[K][n].abs() * kscale);
         if m > 0.0 {
-            h = h.min((tolerance / m).powf(1.0 / n as f64));
+            e = e.min((ln_tolerance - m.ln()) * INV[n - 1]);
         }
     }
-    h
+    e.exp()
 }
 
 /// One recorded step of the base shape: `[x, y, theta, k]` series.
@@ -301,9 +388,19 @@ pub(crate) struct DenseStep {
 }
 
 /// Records the base polynomials (the dense output).
-#[derive(Default, Debug, Clone)]
+#[derive(Debug, Clone)]
 pub(crate) struct Recorder {
     pub steps: Vec<DenseStep>,
+}
+
+impl Default for Recorder {
+    /// Room for a typical integration (held solves take 20 to 30 steps), so that a
+    /// solve allocates once instead of growing the vector step by step.
+    fn default() -> Self {
+        Recorder {
+            steps: Vec::with_capacity(32),
+        }
+    }
 }
 
 impl<const M: usize> Observer<M> for Recorder {

@@ -134,10 +134,21 @@ pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
             "shapes in contact are sampled uniformly in x: drop the flag".into(),
         ));
     }
-    let flags = format!(
+    // Every contact error names all the flags that shape it (a support too close to
+    // another shows only when the shape is solved).
+    let mut flags = format!(
         "--length {} --delta {} --phi {} {model_flags}",
         args.length, args.delta, args.phi
     );
+    for support in &args.support {
+        flags += &format!(" --support {support}");
+    }
+    if let Some(surface) = &args.surface {
+        flags += &format!(" --surface {surface}");
+    }
+    if let Some(side) = &args.surface_side {
+        flags += &format!(" --surface-side {side}");
+    }
     let contact = |e: ContactError| CliError::Flags(flags.clone(), e.to_string());
     let samples = args.samples as usize;
     let base = |span: f64, arc: f64, energy: f64, points: Vec<Point2<f64>>, loads| ShapeReport {
@@ -173,7 +184,7 @@ pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
                 )
             })?;
             let beam = SurfaceBeam::new(kind, on, surface_family, args.length, args.extensible)
-                .map_err(|e| CliError::Flags(format!("--surface {text}"), e.to_string()))?;
+                .map_err(contact)?;
             let shape = beam.shape(args.delta, args.phi).map_err(contact)?;
             let l = shape.span();
             let point = shape.contact_point();
@@ -207,13 +218,8 @@ pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
         }
         None => {
             let (points, sides) = supports(args)?;
-            let beam =
-                SupportedBeam::new(family, args.length, args.extensible, &points).map_err(|e| {
-                    CliError::Flags(
-                        format!("--support {}", args.support.join(" --support ")),
-                        e.to_string(),
-                    )
-                })?;
+            let beam = SupportedBeam::new(family, args.length, args.extensible, &points)
+                .map_err(contact)?;
             let shape = beam.shape(args.delta, args.phi).map_err(contact)?;
             let l = shape.span();
             let mut report = base(

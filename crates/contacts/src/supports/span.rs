@@ -20,8 +20,10 @@ pub(super) fn solve_span(
 ) -> Result<Solved, ContactError> {
     let length = beam.length;
     let last = beam.supports.last().map_or(0.0, |p| p.x);
+    // With no support only the scale bounds the span below (a steep graph's span may be
+    // shorter than its deflection).
     let l_min = if beam.supports.is_empty() {
-        delta.abs().max(1e-9 * length)
+        1e-9 * length
     } else {
         last / (1.0 - MIN_RELATIVE_GAP) * (1.0 + 4.0 * f64::EPSILON)
     };

@@ -142,7 +142,9 @@ impl SurfaceBeam {
                     length: self.length,
                 });
             }
-            let l_min = delta.abs().max(1e-9 * self.length);
+            // A graph's span may be shorter than its deflection (a steep curve): only the
+            // scale bounds it below.
+            let l_min = 1e-9 * self.length;
             let outcome = span::solve_span(
                 self.length,
                 (l_min, self.length),
@@ -156,9 +158,8 @@ impl SurfaceBeam {
             match outcome {
                 Ok((span, part)) => (span, part),
                 Err(SpanFailure::Unreachable) => {
-                    return Err(ContactError::SpanSolveFailed {
-                        iterations: 0,
-                        residual: f64::INFINITY,
+                    return Err(ContactError::SurfaceSpanUnreachable {
+                        length: self.length,
                     });
                 }
                 Err(SpanFailure::NoConvergence(residual)) => {
