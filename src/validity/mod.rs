@@ -132,9 +132,12 @@ impl<'s, M: ShapeModel> ValidityChecker<'s, M> {
         self
     }
 
-    /// Whether the deadline has passed, looked at once every 256 states.
+    /// Whether the deadline has passed, looked at once every 16 states: a clock read
+    /// (~25 ns) is small beside 16 states even of the cheapest model, and a state of a
+    /// large robot can take milliseconds (a 10 000-module fit: ~3 ms), so that 256 of them
+    /// overran a time limit by most of a second.
     fn past_deadline(&self) -> bool {
-        self.counts.states.is_multiple_of(256)
+        self.counts.states.is_multiple_of(16)
             && self
                 .deadline
                 .is_some_and(|d| std::time::Instant::now() >= d)
