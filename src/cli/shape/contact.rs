@@ -5,8 +5,7 @@
 //! optimum through the supports) and the cubic free part on a surface.
 
 use beamplan_contacts::{
-    ContactError, Family, ObstacleSide, REACTION_TOLERANCE, Shape, SupportedBeam, Surface,
-    SurfaceBeam, SurfaceFamily,
+    ContactError, Family, ObstacleSide, Shape, SupportedBeam, Surface, SurfaceBeam, SurfaceFamily,
 };
 use nalgebra::Point2;
 use serde::Serialize;
@@ -245,28 +244,32 @@ pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
                 })
                 .collect();
             let given = |i: &usize| sides[*i];
-            let all_sides: Option<Vec<ObstacleSide>> = sorted.iter().map(given).collect();
-            let valid = match &all_sides {
-                Some(s) => Some(shape.contacts(s).map_err(contact)?.valid),
-                None => None,
-            };
-            let tolerance = REACTION_TOLERANCE * shape.reaction_scale();
+            // The library classifies every contact; a support given no side is classified
+            // against the side its reaction needs (so it pushes) and reported as unknown.
+            let reactions = shape.reactions();
+            let sides: Vec<ObstacleSide> = sorted
+                .iter()
+                .zip(reactions)
+                .map(|(i, &r)| {
+                    given(i).unwrap_or(ObstacleSide::required_for(r).unwrap_or(ObstacleSide::Below))
+                })
+                .collect();
+            let classified = shape.contacts(&sides).map_err(contact)?;
+            let all_given = sorted.iter().all(|i| given(i).is_some());
+            let valid = all_given.then_some(classified.valid);
             report.supports = Some(
                 sorted
                     .iter()
-                    .zip(shape.reactions())
-                    .map(|(i, &r)| {
-                        let side = given(i);
-                        SupportReport {
-                            x: points[*i].x,
-                            y: points[*i].y,
-                            reaction: r,
-                            pushes_from: ObstacleSide::required_for(r)
-                                .filter(|_| r.abs() > tolerance)
-                                .map(ObstacleSide::name),
-                            side: side.map(ObstacleSide::name),
-                            pushes: side.map(|s| s.sign() * r >= -tolerance),
-                        }
+                    .zip(&classified.contacts)
+                    .map(|(i, c)| SupportReport {
+                        x: points[*i].x,
+                        y: points[*i].y,
+                        reaction: c.reaction,
+                        pushes_from: ObstacleSide::required_for(c.reaction)
+                            .filter(|_| c.reaction.abs() > classified.tolerance)
+                            .map(ObstacleSide::name),
+                        side: given(i).map(ObstacleSide::name),
+                        pushes: given(i).map(|_| c.pushes),
                     })
                     .collect(),
             );
