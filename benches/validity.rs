@@ -137,6 +137,23 @@ fn elastica_state(c: &mut Criterion) {
     group.finish();
 }
 
+/// A state check of an object held at both ends (held-transfer: the held elastica's
+/// solve with its stability screen, 64 samples, the wall).
+fn held_state(c: &mut Criterion) {
+    let scene = Scene::load(Path::new("scenes/held-transfer.toml")).unwrap();
+    let queries = states(&scene, 512);
+    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut group = c.benchmark_group("validity/held");
+    let mut i = 0;
+    group.bench_function("state", |b| {
+        b.iter(|| {
+            i += 1;
+            black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
+        })
+    });
+    group.finish();
+}
+
 /// Loading a scene with one wavy non-convex polygon of `n` vertices (parsing, the
 /// simplicity check and the index).
 fn polygon_load(c: &mut Criterion) {
@@ -168,6 +185,7 @@ criterion_group!(
     motion_check,
     curved_slot,
     elastica_state,
+    held_state,
     polygon_load
 );
 criterion_main!(benches);

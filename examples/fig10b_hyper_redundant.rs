@@ -47,6 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             x: 0.0,
             y: 0.0,
             theta: 0.0,
+            span: 0.0,
             delta: -0.2,
             phi,
         };

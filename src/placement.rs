@@ -34,3 +34,22 @@ pub fn densify(space: &impl StateSpace, path: &[Config], spacing: f64) -> Vec<Co
     }
     dense
 }
+
+/// The outlines of the grippers of an object held at both ends in `q`, each an open jaw of
+/// 4 points around one end (mouth toward the object, `size` deep and `size` wide): first
+/// the clamp's (behind `(x0, y0)` along `-theta0`), then the far one's (beyond the far end
+/// `(span, delta)` along its tangent `theta0 + phi`). Read from the configuration alone.
+pub fn gripper_outlines(q: &Config, size: f64) -> [[Point; 4]; 2] {
+    let frame = q.theta.sin_cos();
+    let far = place(&Point::new(q.span, q.delta), q.x, q.y, frame);
+    let jaw = |end: Point, angle: f64, behind: f64| {
+        let (s, c) = angle.sin_cos();
+        let (t, n) = (nalgebra::Vector2::new(c, s), nalgebra::Vector2::new(-s, c));
+        let (half, back) = (0.5 * size * n, behind * size * t);
+        [end + half, end + half - back, end - half - back, end - half]
+    };
+    [
+        jaw(Point::new(q.x, q.y), q.theta, 1.0),
+        jaw(far, q.theta + q.phi, -1.0),
+    ]
+}

@@ -1,12 +1,13 @@
 //! Pictures without the viewer: a scene, its start and goal curves, and optionally a path
-//! (a few ghosted curves along it and the traces of both ends), as a standalone SVG.
+//! (a few ghosted curves along it and the traces of both ends), as a standalone SVG. An
+//! object held at both ends is drawn with both grippers.
 
 use std::fmt::Write;
 
 use crate::geometry::Point;
 use crate::model::ShapeError;
-use crate::placement::{densify, world_curve};
-use crate::scene::{ObstacleKind, Scene};
+use crate::placement::{densify, gripper_outlines, world_curve};
+use crate::scene::{Held, ObstacleKind, Scene};
 use crate::space::{Config, StateSpace};
 
 /// Width of the picture in pixels; the height follows the workspace's aspect ratio.
@@ -61,6 +62,8 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
     } else {
         1.5 * px
     };
+    let held_both = scene.object.held == Held::Both;
+    let gripper = 0.06 * scene.object.length;
     let mut svg = String::new();
     let _ = writeln!(
         svg,
@@ -149,6 +152,15 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
                 r##"<polyline class="ghost" points="{}" stroke="#3c64b4" stroke-opacity="0.35" stroke-width="{object_width}"/>"##,
                 points(&curve)
             );
+            if held_both {
+                for jaw in gripper_outlines(&dense[at], gripper) {
+                    let _ = writeln!(
+                        svg,
+                        r##"<polyline class="ghost-gripper" points="{}" stroke="#3c64b4" stroke-opacity="0.5" stroke-width="{px}"/>"##,
+                        points(&jaw)
+                    );
+                }
+            }
         }
         let _ = writeln!(svg, "</g>");
     }
@@ -169,6 +181,16 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
             q.y,
             3.0 * px
         );
+        if held_both {
+            for jaw in gripper_outlines(q, gripper) {
+                let _ = writeln!(
+                    svg,
+                    r#"<polyline class="{class}-gripper" points="{}" stroke="{color}" stroke-width="{}"/>"#,
+                    points(&jaw),
+                    2.0 * px
+                );
+            }
+        }
     }
     let _ = writeln!(svg, "</g>");
     let _ = writeln!(

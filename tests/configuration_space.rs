@@ -28,6 +28,7 @@ fn config() -> impl Strategy<Value = Config> {
             x,
             y,
             theta,
+            span: 0.0,
             delta,
             phi,
         })
@@ -71,6 +72,7 @@ fn theta_wraps_across_plus_minus_pi() {
         x: 1.0,
         y: 1.0,
         theta: 3.0,
+        span: 0.0,
         delta: 0.0,
         phi: 0.0,
     };
@@ -129,5 +131,34 @@ fn slope_basis_bounds_hold() {
             variation <= variation_bound && variation_bound < variation * 1.01,
             "{model}: {variation}"
         );
+    }
+}
+
+fn held_config() -> impl Strategy<Value = Config> {
+    (config(), 0.25..0.95f64).prop_map(|(q, span)| Config { span, ..q })
+}
+
+proptest! {
+    /// Six-number configurations (an object held at both ends): the span is a coordinate
+    /// of the metric, the embedding and the interpolation like delta.
+    #[test]
+    fn held_configurations_are_measured_and_interpolated_with_their_span(
+        a in held_config(),
+        b in held_config(),
+        c in held_config(),
+        t in 0.0..1.0f64,
+    ) {
+        let s = common::scenes::shipped_named("parallel-grippers").space();
+        let ab = s.distance(&a, &b);
+        prop_assert_eq!(ab, s.distance(&b, &a));
+        prop_assert!(s.distance(&a, &c) <= ab + s.distance(&b, &c) + 1e-12);
+        let (ea, eb) = (s.embed(&a), s.embed(&b));
+        let euclid = ea.iter().zip(&eb).map(|(u, v)| (u - v).powi(2)).sum::<f64>().sqrt();
+        prop_assert!((euclid - ab).abs() < 1e-12);
+        let only_span = Config { span: b.span, ..a };
+        prop_assert!((s.distance(&a, &only_span) - (b.span - a.span).abs()).abs() < 1e-12);
+        prop_assert_eq!(s.interpolate(&a, &b, 1.0), b);
+        let m = s.interpolate(&a, &b, t);
+        prop_assert!((m.span - (a.span + t * (b.span - a.span))).abs() < 1e-15);
     }
 }

@@ -143,6 +143,10 @@ fn mutate(text: &str, rng: &mut ChaCha8Rng) -> String {
                 "phi = [-2.0, 2.0]",
                 "samples = 9223372036854775807",
                 "radius = 1e300",
+                "held = \"both\"",
+                "span = [0.3, 2.0]",
+                "branch = \"lower\"",
+                "forbid_self_contact = true",
             ];
             text.replacen(
                 "[object]",
@@ -279,6 +283,7 @@ fn command_line(rng: &mut ChaCha8Rng, out: &Sentinels) -> Vec<String> {
         "scenes/fig11-open.toml",
         "scenes/extensible-slot.toml",
         "scenes/robot-window.toml",
+        "scenes/parallel-grippers.toml",
         "missing.toml",
     ];
     let scene = scenes.choose(rng).unwrap().to_string();
@@ -313,6 +318,10 @@ fn command_line(rng: &mut ChaCha8Rng, out: &Sentinels) -> Vec<String> {
                     .choose(rng)
                     .unwrap();
                 flag(&mut args, "model", m.to_string());
+            }
+            if rng.random_bool(0.2) {
+                let v = number(rng);
+                flag(&mut args, "span", v);
             }
             for switch in ["--extensible", "--json", "--uniform-arc-length"] {
                 if rng.random_bool(0.4) {

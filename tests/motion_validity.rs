@@ -4,10 +4,10 @@ mod common;
 
 use beamplan::geometry::{Point, place};
 use beamplan::model::{ObjectModel, ShapeModel};
-use beamplan::scene::Scene;
+use beamplan::scene::{Held, Scene};
 use beamplan::settings::MotionCheck;
 use beamplan::space::{Config, ConfigSpace, StateSpace};
-use beamplan::validity::{Validity, ValidityChecker};
+use beamplan::validity::{Invalidity, Validity, ValidityChecker};
 use common::scenes::shipped;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -29,13 +29,13 @@ fn random_motion(
     }
 }
 
-/// The curve of `q` at `model`'s samples, placed in the world.
-fn curve(model: &ObjectModel, q: &Config, out: &mut Vec<Point>) {
+/// The curve of `q` at `model`'s samples, placed in the world (`None` where it has no
+/// shape: a held object between stable states).
+fn curve(model: &ObjectModel, q: &Config) -> Option<Vec<Point>> {
     let mut local = Vec::new();
-    model.sample_into(q, &mut local).unwrap();
+    model.sample_into(q, &mut local).ok()?;
     let frame = q.theta.sin_cos();
-    out.clear();
-    out.extend(local.iter().map(|p| place(p, q.x, q.y, frame)));
+    Some(local.iter().map(|p| place(p, q.x, q.y, frame)).collect())
 }
 
 fn largest_move(a: &[Point], b: &[Point]) -> f64 {
@@ -51,7 +51,7 @@ fn largest_move(a: &[Point], b: &[Point]) -> f64 {
 fn displacement_bound_holds_along_random_motions_and_their_parts() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     let mut worst: f64 = 0.0;
-    let mut jumps = 0;
+    let (mut jumps, mut shapeless) = (0, 0);
     // A robot's chain has no displacement bound (`tests/robot.rs`).
     for scene in shipped().into_iter().filter(|s| s.object.robot.is_none()) {
         let mut checker = ValidityChecker::new(&scene).unwrap();
@@ -68,7 +68,11 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
         } else {
             33
         };
-        let model = ObjectModel::new(o.model, o.length, o.extensible, samples).unwrap();
+        let model = if o.held == Held::Both {
+            o.model().unwrap()
+        } else {
+            ObjectModel::new(o.model, o.length, o.extensible, samples).unwrap()
+        };
         // The elastica's bound is measured, not derived: give it more motions.
         let motions = if o.model == beamplan::model::ModelKind::Elastica {
             800
@@ -79,13 +83,15 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
             let (a, b) = random_motion(&space, &mut checker, &mut rng);
             let steps = 400;
             let at = |k: usize| space.interpolate(&a, &b, k as f64 / steps as f64);
-            let curves: Vec<Vec<Point>> = (0..=steps)
-                .map(|k| {
-                    let mut c = Vec::new();
-                    curve(&model, &at(k), &mut c);
-                    c
-                })
-                .collect();
+            let Some(curves) = (0..=steps)
+                .map(|k| curve(&model, &at(k)))
+                .collect::<Option<Vec<Vec<Point>>>>()
+            else {
+                // A held object with no stable equilibrium somewhere along the motion.
+                assert_eq!(o.held, Held::Both, "{}: a shapeless state", scene.name);
+                shapeless += 1;
+                continue;
+            };
             // Parts [i, j] of the motion, the whole among them.
             let (i0, j0) = (rng.random_range(0..steps), steps);
             for (i, j) in [(0, steps), (i0, j0), (i0 / 2, i0 / 2 + 1 + i0 / 4)] {
@@ -122,6 +128,8 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
     // The bound is conservative but not absurdly so; jumps are rare.
     assert!(worst > 0.05, "bound looser than 20x everywhere: {worst}");
     assert!(jumps < 40, "{jumps} jumps");
+    eprintln!("{jumps} jumps; {shapeless} held motions through states with no shape");
+    assert!(shapeless < 200, "{shapeless} shapeless held motions");
 }
 
 /// `scene`'s file without its obstacles, in a workspace large enough for any motion.
@@ -143,22 +151,19 @@ fn free_of_obstacles(scene: &Scene) -> String {
     )
 }
 
-/// What a brute-force check at resolution / 20 says of the motion.
-fn brute_force_valid(
+/// What a brute-force check at resolution / 20 says of the motion: the first invalid
+/// state's reason.
+fn brute_force(
     checker: &mut ValidityChecker,
     space: &ConfigSpace,
     a: &Config,
     b: &Config,
     resolution: f64,
-) -> bool {
+) -> Result<(), Invalidity> {
     let n = (checker.displacement_bound(a, b) / (resolution / 20.0))
         .ceil()
         .max(1.0) as usize;
-    (0..=n).all(|i| {
-        checker
-            .check_state(&space.interpolate(a, b, i as f64 / n as f64))
-            .is_ok()
-    })
+    (0..=n).try_for_each(|i| checker.check_state(&space.interpolate(a, b, i as f64 / n as f64)))
 }
 
 /// Certified motions are never found in collision by brute force; discrete checks can pass
@@ -168,6 +173,7 @@ fn brute_force_valid(
 fn certified_motions_are_never_found_in_collision_by_brute_force() {
     let mut rng = ChaCha8Rng::seed_from_u64(9);
     let (mut passed, mut rejected, mut discrete_passed, mut discrete_misses) = (0, 0, 0, 0);
+    let mut islands = 0;
     // A robot's motions are never certified (`tests/robot.rs`).
     for scene in shipped().into_iter().filter(|s| s.object.robot.is_none()) {
         let resolution = scene.planner.resolution;
@@ -180,14 +186,23 @@ fn certified_motions_are_never_found_in_collision_by_brute_force() {
         for _ in 0..60 {
             let (a, b) = random_motion(&space, &mut brute, &mut rng);
             let outcome = certified.certify(&a, &b);
-            let truth = brute_force_valid(&mut brute, &space, &a, &b, resolution);
+            let found = brute_force(&mut brute, &space, &a, &b, resolution);
+            // A held object's stability is checked at the resolution along a certified
+            // motion, not continuously: brute force may find a thinner gap in it.
+            let island =
+                matches!(found, Err(Invalidity::Shape(_))) && scene.object.held == Held::Both;
+            let truth = found.is_ok();
             if let Ok(certificate) = outcome {
                 passed += 1;
-                assert!(
-                    truth,
-                    "{}: certified a motion brute force rejects: {a:?} -> {b:?}",
-                    scene.name
-                );
+                if island {
+                    islands += 1;
+                } else {
+                    assert!(
+                        truth,
+                        "{}: certified a motion brute force rejects ({found:?}): {a:?} -> {b:?}",
+                        scene.name
+                    );
+                }
                 assert!(certificate.margin > 0.0 && certificate.states >= 2);
             } else {
                 rejected += 1;
@@ -196,7 +211,11 @@ fn certified_motions_are_never_found_in_collision_by_brute_force() {
                 discrete_passed += 1;
                 if !truth {
                     discrete_misses += 1;
-                    assert!(outcome.is_err(), "{}: certified and missed", scene.name);
+                    assert!(
+                        outcome.is_err() || island,
+                        "{}: certified and missed",
+                        scene.name
+                    );
                 }
             } else {
                 // A state discrete rejects is invalid, so is the motion.
@@ -208,9 +227,17 @@ fn certified_motions_are_never_found_in_collision_by_brute_force() {
             }
         }
     }
+    eprintln!(
+        "certified {passed}, rejected {rejected}; held motions certified across an unstable \
+         gap thinner than the resolution: {islands}"
+    );
     assert!(
         passed > 50 && rejected > 50,
         "passed {passed}, rejected {rejected}"
+    );
+    assert!(
+        islands * 50 <= passed,
+        "{islands} unstable gaps in {passed} motions"
     );
     assert!(
         discrete_misses * 20 <= discrete_passed,

@@ -7,10 +7,11 @@ use beamplan::planning::{
     AnyPlanner, Objective, Outcome, PlanRequest, Planned, Prm, Query, Stop, Termination,
     default_step, plan_scene, solve,
 };
-use beamplan::scene::Scene;
+use beamplan::scene::{Held, Scene};
 use beamplan::settings::{Algorithm, MotionCheck, ObjectiveKind};
 use beamplan::space::Config;
 use beamplan::validity::{ValidityChecker, recheck_path};
+use common::held::recheck_held_state;
 use common::scenes::{shipped, shipped_named};
 
 /// Starts and ends exactly at start and goal, and every state along every motion at
@@ -30,7 +31,8 @@ fn request(scene: &Scene, algorithm: Algorithm, seed: u64) -> PlanRequest {
 
 /// Runs `algorithm` on `scene` as `beamplan plan` does for seeds 0..10 and returns the
 /// number solved; every solved run's final and search paths pass the recheck and carry a
-/// positive certified margin.
+/// positive certified margin, and for an object held at both ends every state along the
+/// path (0.05 apart) is rechecked stable and clear by an independent solve.
 fn solved_count(scene: &Scene, algorithm: Algorithm) -> usize {
     let mut solved = 0;
     for seed in 0..10 {
@@ -40,6 +42,12 @@ fn solved_count(scene: &Scene, algorithm: Algorithm) -> usize {
             solved += 1;
             recheck(scene, &planned.path).unwrap_or_else(|e| panic!("{name}: {e}"));
             recheck(scene, &planned.raw).unwrap_or_else(|e| panic!("{name} (search): {e}"));
+            if scene.object.held == Held::Both {
+                let dense = beamplan::placement::densify(&scene.space(), &planned.path, 0.05);
+                for q in &dense {
+                    recheck_held_state(scene, q).unwrap_or_else(|e| panic!("{name} {q:?}: {e}"));
+                }
+            }
             // A robot's motions are checked discretely (its scenes' default): no margin.
             if scene.planner.motion_check != MotionCheck::Discrete {
                 let margin = planned.certified_margin.expect("lazy paths are certified");

@@ -285,3 +285,27 @@ fn a_recorded_chain_is_drawn_at_every_step() {
     let (without, _) = record("wall-gap", "rrt-connect");
     assert!(!without.keys().any(|k| k.contains("chain")));
 }
+
+/// An object held at both ends: both grippers drawn at the start and goal (static) and at
+/// every step of the solution, and the stability margin plotted at every step. Objects
+/// held at one end log neither.
+#[test]
+fn a_held_object_logs_both_grippers_and_its_stability_at_every_step() {
+    let (entities, _) = record("parallel-grippers", "rrt-connect");
+    let steps = entities[&format!("/{}", entity::CURVE)].rows;
+    assert!(steps > 10);
+    for moving in [entity::GRIPPERS, entity::STABILITY] {
+        let logged = &entities[&format!("/{moving}")];
+        assert_eq!(logged.rows, steps, "{moving}");
+        assert!(!logged.is_static && logged.timelines.contains(entity::STEP));
+    }
+    for end in [entity::START, entity::GOAL] {
+        assert!(entities[&format!("/{end}/grippers")].is_static, "{end}");
+    }
+    let (free, _) = record("wall-gap", "rrt-connect");
+    assert!(
+        !free
+            .keys()
+            .any(|k| k.contains("grippers") || k.contains("stability"))
+    );
+}

@@ -5,6 +5,7 @@ mod common;
 use std::path::Path;
 
 use beamplan::planning::{PlanRequest, plan_scene};
+use beamplan::scene::Held;
 use beamplan::svg::{Style, render};
 use common::command::{beamplan_in, scratch};
 use common::scenes::shipped;
@@ -85,9 +86,15 @@ fn every_shipped_scene_renders_well_formed_with_its_obstacles_and_a_path() {
         assert!(planned.solved(), "{}", scene.name);
         let with_path = render(&scene, Some(&planned.path), Style { ghosts: 5 }).unwrap();
         let elements = well_formed(&with_path).unwrap_or_else(|e| panic!("{}: {e}", scene.name));
-        // Start, goal, two end traces and five ghosts.
+        // Start, goal, two end traces and five ghosts; for an object held at both ends
+        // also both grippers of each of those seven curves.
         let curves = elements.iter().filter(|e| *e == "polyline").count();
-        assert_eq!(curves, 2 + 2 + 5, "{}", scene.name);
+        let grippers = if scene.object.held == Held::Both {
+            2 * 7
+        } else {
+            0
+        };
+        assert_eq!(curves, 2 + 2 + 5 + grippers, "{}", scene.name);
     }
 }
 

@@ -149,6 +149,7 @@ fn states_are_judged_on_the_fitted_chain() {
         x: 0.5,
         y: 1.0,
         theta: 0.0,
+        span: 0.0,
         delta: 0.35,
         phi: -0.4,
     };

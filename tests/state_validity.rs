@@ -15,6 +15,7 @@ const STRAIGHT: Config = Config {
     x: 0.5,
     y: 1.5,
     theta: 0.0,
+    span: 0.0,
     delta: 0.0,
     phi: 0.0,
 };
@@ -98,6 +99,7 @@ fn non_convex_polygons_block_curves_inside_and_across_but_not_in_a_notch() {
         x: 0.6,
         y: 1.4,
         theta: 0.0,
+        span: 0.0,
         delta: 0.3,
         phi: 0.6,
     };
@@ -126,6 +128,7 @@ fn workspace_bounds_with_the_radius() {
         x: 2.0,
         y: 2.5,
         theta: std::f64::consts::FRAC_PI_2,
+        span: 0.0,
         delta: 0.0,
         phi: 0.0,
     };
@@ -173,6 +176,7 @@ fn coarse_samples_never_pass_a_curve_the_fine_check_rejects() {
                 x: rng.random_range(0.5..2.5),
                 y: rng.random_range(0.5..2.5),
                 theta: rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+                span: 0.0,
                 delta: rng.random_range(-0.8..0.8),
                 phi: rng.random_range(-1.2..1.2),
             };

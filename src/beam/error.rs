@@ -49,9 +49,21 @@ pub enum ShapeError {
     DegeneratePolyline { index: usize },
     #[error(
         "the equilibrium is unstable (a conjugate point at arc length {conjugate_point:.6}): \
-         require_stable rejects it; choose other end conditions or drop require_stable"
+         the object would snap to another shape; choose other end conditions (or, for an \
+         object held at one end, drop require_stable)"
     )]
     Unstable { conjugate_point: f64 },
+    #[error(
+        "the curve touches itself: its parts at arc lengths {first:.6} and {second:.6} come \
+         {distance:.6} apart, within twice the radius {radius}; choose end conditions that \
+         keep the loop open, or drop forbid_self_contact"
+    )]
+    SelfContact {
+        first: f64,
+        second: f64,
+        distance: f64,
+        radius: f64,
+    },
     #[error("the robot's chain: {0}")]
     Chain(String),
     #[error(

@@ -5,7 +5,7 @@ use std::process::ExitCode;
 use clap::Args;
 
 use super::CliError;
-use crate::scene::{ObstacleKind, Scene};
+use crate::scene::{Held, ObstacleKind, Scene};
 use crate::space::Config;
 use crate::validity::ValidityChecker;
 
@@ -25,9 +25,17 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
     let mut invalid = None;
     for (name, q) in [("start", scene.start), ("goal", scene.goal)] {
         match checker.check_state(&q) {
-            Ok(()) => writeln!(out, "{name} {}: valid", format_config(&q))?,
+            Ok(()) => writeln!(
+                out,
+                "{name} {}: valid",
+                format_config(&q, scene.object.held)
+            )?,
             Err(why) => {
-                writeln!(out, "{name} {}: INVALID: {why}", format_config(&q))?;
+                writeln!(
+                    out,
+                    "{name} {}: INVALID: {why}",
+                    format_config(&q, scene.object.held)
+                )?;
                 invalid = invalid.or(Some((name, q, why)));
             }
         }
@@ -37,15 +45,19 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
         Some((end, q, why)) => Err(CliError::InvalidEnd {
             path: scene.path.clone(),
             end,
-            q: q.to_array(),
+            q: q.numbers(scene.object.held == Held::Both),
             why,
         }),
     }
 }
 
-fn format_config(q: &Config) -> String {
-    let [x, y, t, d, p] = q.to_array();
-    format!("[{x}, {y}, {t}, {d}, {p}]")
+fn format_config(q: &Config, held: Held) -> String {
+    let numbers: Vec<String> = q
+        .numbers(held == Held::Both)
+        .iter()
+        .map(f64::to_string)
+        .collect();
+    format!("[{}]", numbers.join(", "))
 }
 
 fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
@@ -77,7 +89,25 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
         o.phi.min,
         o.phi.max
     )?;
-    if o.require_stable {
+    if o.held == Held::Both {
+        writeln!(
+            out,
+            "held at both ends: span in [{}, {}], {} branch; unstable equilibria are invalid{}",
+            o.span.min,
+            o.span.max,
+            match o.branch {
+                elastica::HeldBranch::Upper => "upper",
+                elastica::HeldBranch::Lower => "lower",
+                elastica::HeldBranch::LeastEnergy => "least-energy",
+            },
+            if o.forbid_self_contact {
+                ", and so are curves that touch themselves"
+            } else {
+                ""
+            }
+        )?;
+    }
+    if o.require_stable && o.held != Held::Both {
         writeln!(
             out,
             "stability: unstable equilibria are invalid (require_stable)"

@@ -156,6 +156,7 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
         x: 0.0,
         y: 0.0,
         theta: 0.0,
+        span: 0.0,
         delta,
         phi,
     };

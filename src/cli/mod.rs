@@ -43,7 +43,7 @@ pub enum CliError {
     InvalidEnd {
         path: std::path::PathBuf,
         end: &'static str,
-        q: [f64; 5],
+        q: Vec<f64>,
         why: crate::validity::Invalidity,
     },
     #[error(

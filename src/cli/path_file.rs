@@ -14,6 +14,9 @@ pub struct ObjectReport {
     #[serde(serialize_with = "model_name", deserialize_with = "model_from_name")]
     pub model: ModelKind,
     pub extensible: bool,
+    /// `one` (the far end free) or `both` (two grippers: waypoints of six numbers).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub held: Option<String>,
     /// A `[robot]` scene's robot: `modules` and `joint_limit` (radians, or null).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub robot: Option<RobotReport>,
@@ -40,7 +43,8 @@ pub struct PathFile {
     pub time_s: f64,
     #[serde(default)]
     pub object: Option<ObjectReport>,
-    pub waypoints: Vec<[f64; 5]>,
+    /// Five numbers each, or six for an object held at both ends.
+    pub waypoints: Vec<Vec<f64>>,
     /// Why the run did not solve, when it did not.
     #[serde(default)]
     pub reason: Option<String>,
@@ -74,7 +78,7 @@ pub struct PathFile {
     pub energy: Option<f64>,
     /// The search's path before post-processing.
     #[serde(default)]
-    pub raw_waypoints: Vec<[f64; 5]>,
+    pub raw_waypoints: Vec<Vec<f64>>,
 }
 
 fn model_name<S: serde::Serializer>(model: &ModelKind, s: S) -> Result<S::Ok, S::Error> {

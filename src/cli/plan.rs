@@ -9,7 +9,7 @@ use crate::model::{ChainModel, ObjectModel};
 use crate::output::{Outputs, check_writable};
 use crate::planning::{Outcome, PlanRequest, Planned, SearchObserver, Stop, plan_scene};
 use crate::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
-use crate::scene::{Problem, Scene};
+use crate::scene::{Held, Problem, Scene};
 use crate::settings::{Algorithm, MotionCheck, ObjectiveKind};
 
 #[derive(Debug, Args)]
@@ -150,7 +150,7 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
         return Err(CliError::InvalidEnd {
             path: scene.path.clone(),
             end,
-            q: q.to_array(),
+            q: q.numbers(scene.object.held == Held::Both),
             why: why.clone(),
         });
     }
@@ -218,6 +218,7 @@ fn reason(outcome: &Outcome, time_limit: f64) -> Option<String> {
 }
 
 fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFile {
+    let held_both = scene.object.held == Held::Both;
     let stats = planned.plan.stats;
     let solved = planned.solved();
     PathFile {
@@ -231,12 +232,13 @@ fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFil
             radius: scene.object.radius,
             model: scene.object.model,
             extensible: scene.object.extensible,
+            held: Some(scene.object.held.name().into()),
             robot: scene.object.robot.map(|r| RobotReport {
                 modules: r.modules,
                 joint_limit: r.joint_limit,
             }),
         }),
-        waypoints: planned.path.iter().map(|q| q.to_array()).collect(),
+        waypoints: planned.path.iter().map(|q| q.numbers(held_both)).collect(),
         reason: reason(&planned.plan.outcome, request.time_limit),
         motion_check: Some(planned.motion_check.name().into()),
         certified_margin: planned.certified_margin.filter(|m| m.is_finite()),
@@ -250,7 +252,7 @@ fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFil
         graph_size: stats.graph_size,
         path_length: solved.then_some(planned.length),
         energy: solved.then_some(planned.energy),
-        raw_waypoints: planned.raw.iter().map(|q| q.to_array()).collect(),
+        raw_waypoints: planned.raw.iter().map(|q| q.numbers(held_both)).collect(),
     }
 }
 

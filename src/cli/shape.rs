@@ -29,6 +29,14 @@ pub struct ShapeArgs {
     /// Take --length as the span L instead of the arc length.
     #[arg(long)]
     extensible: bool,
+    /// Hold the far end too (two grippers) at local (SPAN, DELTA) with tangent angle PHI:
+    /// the held elastica (needs --model elastica).
+    #[arg(long, allow_hyphen_values = true)]
+    span: Option<f64>,
+    /// With --span: which equilibrium, where there are two (as a scene's object.branch):
+    /// upper (default), lower or least-energy.
+    #[arg(long, value_parser = ["upper", "lower", "least-energy"])]
+    branch: Option<String>,
     /// Number of points along the curve (2 to 100000).
     #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u64).range(2..=100_000))]
     samples: u64,
@@ -76,6 +84,8 @@ struct ShapeReport {
     #[serde(serialize_with = "model_name")]
     model: ModelKind,
     extensible: bool,
+    /// "one" (the far end free) or "both" (`--span`: held by two grippers).
+    held: &'static str,
     length: f64,
     delta: f64,
     phi: f64,
@@ -102,14 +112,35 @@ fn model_name<S: serde::Serializer>(model: &ModelKind, s: S) -> Result<S::Ok, S:
 
 pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
     let flags = |e: ShapeError| {
+        let span = args.span.map_or(String::new(), |s| format!(" --span {s}"));
         CliError::ShapeFlags(
             format!(
-                "--length {} --delta {} --phi {} --model {}",
+                "--length {}{span} --delta {} --phi {} --model {}",
                 args.length, args.delta, args.phi, args.model
             ),
             e,
         )
     };
+    if args.span.is_some() && (!args.support.is_empty() || args.surface.is_some()) {
+        return Err(CliError::Flags(
+            "--span".into(),
+            "holds the far end; contacts (--support, --surface) are modelled for an object \
+             with a free end: drop one of them"
+                .into(),
+        ));
+    }
+    if args.branch.is_some() && args.span.is_none() {
+        return Err(CliError::Flags(
+            "--branch".into(),
+            "chooses between the equilibria of an object held at both ends: give --span too".into(),
+        ));
+    }
+    if args.span.is_some() && args.model != ModelKind::Elastica {
+        return Err(CliError::Flags(
+            "--span".into(),
+            "holds the far end too: the held object is the exact rod, give --model elastica".into(),
+        ));
+    }
     let samples = args.samples as usize;
     if args.surface_side.is_some() && args.surface.is_none() {
         return Err(CliError::Flags(
@@ -132,13 +163,25 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
             if args.extensible {
                 return Err(flags(ShapeError::ExtensibleElastica));
             }
-            let rod = elastica::free_end(args.length, args.delta, args.phi, samples)
-                .map_err(|e| flags(e.into()))?;
+            let rod = match args.span {
+                None => elastica::free_end(args.length, args.delta, args.phi, samples),
+                Some(span) => {
+                    let branch = match args.branch.as_deref() {
+                        Some("lower") => elastica::HeldBranch::Lower,
+                        Some("least-energy") => elastica::HeldBranch::LeastEnergy,
+                        _ => elastica::HeldBranch::Upper,
+                    };
+                    elastica::held_on(args.length, span, args.delta, args.phi, samples, branch)
+                        .map(|(rod, _, _)| rod)
+                }
+            }
+            .map_err(|e| flags(e.into()))?;
             let (l, loads) = (args.length, rod.loads());
             let stability = rod.stability().map_err(|e| flags(e.into()))?;
             let report = ShapeReport {
                 model: args.model,
                 extensible: false,
+                held: if args.span.is_some() { "both" } else { "one" },
                 length: l,
                 delta: args.delta,
                 phi: args.phi,
@@ -222,6 +265,7 @@ fn beam_report(args: &ShapeArgs, model: BeamModel) -> Result<ShapeReport, ShapeE
             ModelKind::Cubic
         },
         extensible: args.extensible,
+        held: "one",
         length: args.length,
         delta: args.delta,
         phi: args.phi,
@@ -253,11 +297,19 @@ fn print_report(out: &mut impl Write, r: &ShapeReport, spacing: Spacing) -> std:
         "inextensible (length is the arc length)"
     };
     writeln!(out, "{} model, {kind}, length {}", r.model, r.length)?;
-    writeln!(
-        out,
-        "  free end     delta = {}, phi = {} rad",
-        r.delta, r.phi
-    )?;
+    if r.held == "both" {
+        writeln!(
+            out,
+            "  held end     span = {}, delta = {}, phi = {} rad (two grippers)",
+            r.span, r.delta, r.phi
+        )?;
+    } else {
+        writeln!(
+            out,
+            "  free end     delta = {}, phi = {} rad",
+            r.delta, r.phi
+        )?;
+    }
     writeln!(out, "  span L       {:.15}", r.span)?;
     writeln!(out, "  arc length   {:.15}", r.arc_length)?;
     writeln!(

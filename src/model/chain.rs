@@ -131,6 +131,7 @@ mod tests {
             x: 0.0,
             y: 0.0,
             theta: 0.0,
+            span: 0.0,
             delta,
             phi,
         }

@@ -31,6 +31,44 @@ fn stable(rod: &elastica::Elastica) -> Result<(), ShapeError> {
     }
 }
 
+/// The chord gap of `samples` points equally spaced in arc length `h` along `rod`:
+/// `h^2 / 8 max|kappa|` (the error of linear interpolation of a unit-speed curve,
+/// `|P''| = |kappa|`).
+pub(super) fn chord_gap(rod: &elastica::Elastica, samples: usize) -> f64 {
+    let h = rod.length() / (samples - 1) as f64;
+    h * h / 8.0 * rod.max_curvature()
+}
+
+/// The solved rod's continuous curve (its dense output) at `points` equal steps of arc
+/// length.
+///
+/// # Errors
+/// Fewer than 2 points.
+pub(super) fn rod_curve(rod: &elastica::Elastica, points: usize) -> Result<Vec<Point>, ShapeError> {
+    if points < 2 {
+        return Err(ShapeError::TooFewSamples(points));
+    }
+    let h = rod.length() / (points - 1) as f64;
+    let mut curve: Vec<Point> = (0..points - 1)
+        .map(|i| rod.at(h * i as f64).position)
+        .collect();
+    curve.push(rod.tip());
+    Ok(curve)
+}
+
+/// `Ok` when both ends of the delta range are within reach of a rod of `length`.
+///
+/// # Errors
+/// [`ShapeError::DeflectionUnreachable`] for the first that is not.
+pub(super) fn reachable(delta: Interval, length: f64) -> Result<(), ShapeError> {
+    for delta in [delta.min, delta.max] {
+        if delta.abs() >= length {
+            return Err(ShapeError::DeflectionUnreachable { delta, length });
+        }
+    }
+    Ok(())
+}
+
 /// The free-end elastica of one object.
 #[derive(Debug, Clone, Copy)]
 pub struct ElasticaModel {
@@ -115,25 +153,13 @@ impl ShapeModel for ElasticaModel {
         let rod = self.solve(q)?;
         out.clear();
         out.extend_from_slice(rod.points());
-        let h = self.length / (self.samples - 1) as f64;
         Ok(Sampled {
-            chord_gap: h * h / 8.0 * rod.max_curvature(),
+            chord_gap: chord_gap(&rod, self.samples),
         })
     }
 
-    /// The solved rod's continuous curve (its dense output) at `points` equal steps of
-    /// arc length.
     fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {
-        if points < 2 {
-            return Err(ShapeError::TooFewSamples(points));
-        }
-        let rod = self.solve(q)?;
-        let h = self.length / (points - 1) as f64;
-        let mut curve: Vec<Point> = (0..points - 1)
-            .map(|i| rod.at(h * i as f64).position)
-            .collect();
-        curve.push(rod.tip());
-        Ok(curve)
+        rod_curve(&self.solve(q)?, points)
     }
 
     fn energy(&self, q: &Config) -> Result<f64, ShapeError> {
@@ -150,16 +176,13 @@ impl ShapeModel for ElasticaModel {
             })
     }
 
+    /// With `require_stable`, stability can fail between two states that pass.
+    fn shapes_checked_along_motions(&self) -> bool {
+        self.require_stable
+    }
+
     fn check_ranges(&self, delta: Interval, _phi: Interval) -> Result<(), ShapeError> {
-        for delta in [delta.min, delta.max] {
-            if delta.abs() >= self.length {
-                return Err(ShapeError::DeflectionUnreachable {
-                    delta,
-                    length: self.length,
-                });
-            }
-        }
-        Ok(())
+        reachable(delta, self.length)
     }
 }
 
@@ -183,6 +206,7 @@ mod tests {
             x: 0.0,
             y: 0.0,
             theta: 0.0,
+            span: 0.0,
             delta: 0.3,
             phi: 2.0,
         };

@@ -152,6 +152,7 @@ impl ObjectModel {
             ObjectModel::Elastica(m) => {
                 ModelCurve::Elastica(Box::new(ElasticaCurve::new(m.solve(q)?)))
             }
+            ObjectModel::Held(m) => ModelCurve::Elastica(Box::new(ElasticaCurve::new(m.solve(q)?))),
             ObjectModel::Chain(m) => m.curve_model().fitting_curve(q)?,
         })
     }

@@ -7,6 +7,7 @@ mod chain;
 mod elastica;
 mod fitting;
 mod graph;
+mod held;
 
 use std::fmt;
 use std::str::FromStr;
@@ -17,6 +18,7 @@ pub use chain::ChainModel;
 pub use elastica::ElasticaModel;
 pub use fitting::{BeamCurve, ElasticaCurve, ModelCurve};
 pub use graph::GraphModel;
+pub use held::HeldModel;
 
 use crate::beam::BeamModel;
 use crate::geometry::Point;
@@ -68,6 +70,13 @@ pub trait ShapeModel {
     /// (a robot's chain has none: its motions are checked discretely).
     fn certifiable(&self) -> bool {
         true
+    }
+
+    /// Whether a state can have no shape for reasons no motion bound covers (no stable
+    /// equilibrium between two that have one): certifying a motion then also checks its
+    /// states at the resolution, as the discrete check does.
+    fn shapes_checked_along_motions(&self) -> bool {
+        false
     }
 }
 
@@ -148,6 +157,8 @@ impl clap::ValueEnum for ModelKind {
 pub enum ObjectModel {
     Graph(GraphModel),
     Elastica(ElasticaModel),
+    /// An object held at both ends (the held elastica).
+    Held(HeldModel),
     /// A hyper-redundant robot fitted onto another model's curves.
     Chain(Box<ChainModel>),
 }
@@ -179,6 +190,7 @@ impl ShapeModel for ObjectModel {
         match self {
             ObjectModel::Graph(m) => m.samples(),
             ObjectModel::Elastica(m) => m.samples(),
+            ObjectModel::Held(m) => m.samples(),
             ObjectModel::Chain(m) => m.samples(),
         }
     }
@@ -187,6 +199,7 @@ impl ShapeModel for ObjectModel {
         match self {
             ObjectModel::Graph(m) => m.sample_into(q, out),
             ObjectModel::Elastica(m) => m.sample_into(q, out),
+            ObjectModel::Held(m) => m.sample_into(q, out),
             ObjectModel::Chain(m) => m.sample_into(q, out),
         }
     }
@@ -194,6 +207,7 @@ impl ShapeModel for ObjectModel {
         match self {
             ObjectModel::Graph(m) => m.curve(q, points),
             ObjectModel::Elastica(m) => m.curve(q, points),
+            ObjectModel::Held(m) => m.curve(q, points),
             ObjectModel::Chain(m) => m.curve(q, points),
         }
     }
@@ -201,6 +215,7 @@ impl ShapeModel for ObjectModel {
         match self {
             ObjectModel::Graph(m) => m.energy(q),
             ObjectModel::Elastica(m) => m.energy(q),
+            ObjectModel::Held(m) => m.energy(q),
             ObjectModel::Chain(m) => m.energy(q),
         }
     }
@@ -209,6 +224,7 @@ impl ShapeModel for ObjectModel {
         match self {
             ObjectModel::Graph(m) => m.motion_bound(a, b),
             ObjectModel::Elastica(m) => m.motion_bound(a, b),
+            ObjectModel::Held(m) => m.motion_bound(a, b),
             ObjectModel::Chain(m) => m.motion_bound(a, b),
         }
     }
@@ -218,10 +234,18 @@ impl ShapeModel for ObjectModel {
             _ => true,
         }
     }
+    fn shapes_checked_along_motions(&self) -> bool {
+        match self {
+            ObjectModel::Elastica(m) => m.shapes_checked_along_motions(),
+            ObjectModel::Held(m) => m.shapes_checked_along_motions(),
+            _ => false,
+        }
+    }
     fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError> {
         match self {
             ObjectModel::Graph(m) => m.check_ranges(delta, phi),
             ObjectModel::Elastica(m) => m.check_ranges(delta, phi),
+            ObjectModel::Held(m) => m.check_ranges(delta, phi),
             ObjectModel::Chain(m) => m.check_ranges(delta, phi),
         }
     }

@@ -5,7 +5,7 @@
 
 use super::{OptimizationObjective, Termination};
 use crate::placement::densify;
-use crate::space::{Config, Interval, StateSpace};
+use crate::space::{Config, Deformations, Interval, StateSpace};
 use crate::validity::Validity;
 
 /// Lattice values per axis of (delta, phi).
@@ -19,8 +19,9 @@ struct Candidate {
 }
 
 /// Re-chooses `delta` and `phi` along the clamped-end trajectory of `path` (resampled at
-/// most `spacing` apart) to lower the objective's cost, keeping the clamped end's motion,
-/// the start and the goal. Each step may keep the path's own deformation or move to a
+/// most `spacing` apart) to lower the objective's cost, keeping the clamped end's motion
+/// (and, for an object held at both ends, the path's own span), the start and the goal.
+/// Each step may keep the path's own deformation or move to a
 /// lattice value next to the previous one; only valid states and motions are used, and
 /// the path's own deformations are always a valid choice, so the result is never worse
 /// than the input (by this cost) and never collides. The work is bounded (`7 x 7`
@@ -30,7 +31,7 @@ pub fn lower_energy(
     validity: &mut impl Validity,
     objective: &dyn OptimizationObjective,
     path: &[Config],
-    (delta, phi): (Interval, Interval),
+    Deformations { delta, phi, .. }: Deformations,
     spacing: f64,
     termination: &Termination,
 ) -> Option<Vec<Config>> {

@@ -5,7 +5,7 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
 use super::{NearestTree, Planner, Query, Search, Termination};
-use crate::space::{Config, StateSpace};
+use crate::space::{Config, EMBEDDING, StateSpace};
 use crate::validity::Validity;
 
 /// Neighbours each new roadmap node tries to link to.
@@ -18,7 +18,7 @@ pub struct Prm {
     edges: Vec<Vec<(usize, f64)>>,
     /// Union-find over nodes: which are connected.
     components: Vec<usize>,
-    nearest: NearestTree<6>,
+    nearest: NearestTree<EMBEDDING>,
 }
 
 impl Prm {

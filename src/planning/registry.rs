@@ -2,7 +2,7 @@
 
 use super::{Planner, Prm, Query, Rrt, RrtConnect, RrtStar, Search, Termination, TwoStage};
 use crate::settings::{Algorithm, ObjectiveKind};
-use crate::space::{Interval, StateSpace};
+use crate::space::{Deformations, StateSpace};
 use crate::validity::Validity;
 
 /// Any of beamplan's planners.
@@ -17,13 +17,13 @@ pub enum AnyPlanner {
 
 impl AnyPlanner {
     /// The planner `algorithm` with its default settings, for deformations in the ranges.
-    pub fn new(algorithm: Algorithm, (delta, phi): (Interval, Interval)) -> AnyPlanner {
+    pub fn new(algorithm: Algorithm, deformations: Deformations) -> AnyPlanner {
         match algorithm {
             Algorithm::Prm => AnyPlanner::Prm(Prm::new()),
             Algorithm::Rrt => AnyPlanner::Rrt(Rrt::default()),
             Algorithm::RrtConnect => AnyPlanner::RrtConnect(RrtConnect),
             Algorithm::RrtStar => AnyPlanner::RrtStar(RrtStar::default()),
-            Algorithm::TwoStage => AnyPlanner::TwoStage(TwoStage::new(delta, phi)),
+            Algorithm::TwoStage => AnyPlanner::TwoStage(TwoStage::new(deformations)),
         }
     }
 

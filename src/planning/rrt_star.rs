@@ -5,7 +5,7 @@ use rand::Rng;
 
 use super::query::trace;
 use super::{NearestTree, Planner, Query, Search, Stop, Termination};
-use crate::space::{Config, StateSpace};
+use crate::space::{Config, EMBEDDING, StateSpace};
 use crate::validity::Validity;
 
 /// RRT*. After its first solution it keeps improving, and checks every
@@ -125,7 +125,7 @@ impl RrtStar {
         &self,
         query: &mut Query<S, V>,
         nodes: &mut Vec<Node>,
-        nearest: &mut NearestTree<6>,
+        nearest: &mut NearestTree<EMBEDDING>,
         goal_links: &mut Vec<usize>,
     ) {
         let target = if query.rng.random_bool(self.goal_bias) {

@@ -2,13 +2,13 @@
 //! planner's first stage.
 
 use super::{NearestTree, Query};
-use crate::space::{Config, StateSpace};
+use crate::space::{Config, EMBEDDING, StateSpace};
 use crate::validity::Validity;
 
 pub(super) struct Tree {
     pub nodes: Vec<Config>,
     pub parents: Vec<usize>,
-    nearest: NearestTree<6>,
+    nearest: NearestTree<EMBEDDING>,
 }
 
 pub(super) enum Extension {

@@ -19,7 +19,7 @@ use rand::Rng;
 use super::{
     NearestTree, Planner, Query, SHORTCUT_ATTEMPTS, Search, Termination, lower_energy, shortcut,
 };
-use crate::space::{Config, Interval, StateSpace};
+use crate::space::{Config, Deformations, Interval, StateSpace};
 use crate::validity::Validity;
 
 /// Lattice values per deformation axis for the witnesses.
@@ -30,26 +30,32 @@ const WITNESS_TRIES: usize = 2;
 /// The two-stage planner for deformations in the given ranges.
 #[derive(Debug, Clone)]
 pub struct TwoStage {
-    /// Candidate witnesses: `(delta, phi)` on a lattice over the ranges.
-    lattice: Vec<(f64, f64)>,
-    ranges: (Interval, Interval),
+    /// Candidate witnesses: `(span, delta, phi)` on a lattice over the ranges.
+    lattice: Vec<(f64, f64, f64)>,
+    ranges: Deformations,
 }
 
 impl TwoStage {
-    pub fn new(delta: Interval, phi: Interval) -> TwoStage {
+    pub fn new(ranges: Deformations) -> TwoStage {
         let at =
             |r: Interval, i: usize| r.min + r.width() * i as f64 / (WITNESS_LATTICE - 1) as f64;
-        let mut lattice = Vec::with_capacity(WITNESS_LATTICE * WITNESS_LATTICE);
-        for i in 0..WITNESS_LATTICE {
-            for j in 0..WITNESS_LATTICE {
-                lattice.push((at(delta, i), at(phi, j)));
+        // The span of an object held at one end (width 0) has one value.
+        let spans = if ranges.span.width() > 0.0 {
+            WITNESS_LATTICE
+        } else {
+            1
+        };
+        let mut lattice = Vec::new();
+        for k in 0..spans {
+            for i in 0..WITNESS_LATTICE {
+                for j in 0..WITNESS_LATTICE {
+                    lattice.push((at(ranges.span, k), at(ranges.delta, i), at(ranges.phi, j)));
+                }
             }
         }
+        // As before there was a span: neighbouring repeats (a range of width 0) go.
         lattice.dedup();
-        TwoStage {
-            lattice,
-            ranges: (delta, phi),
-        }
+        TwoStage { lattice, ranges }
     }
 }
 
@@ -137,9 +143,20 @@ impl TwoStage {
             added = Some((to, None));
         } else {
             for _ in 0..WITNESS_TRIES {
-                let (delta, phi) = self.lattice[query.rng.random_range(0..self.lattice.len())];
-                let via = Config { delta, phi, ..from };
-                let there = Config { delta, phi, ..to };
+                let (span, delta, phi) =
+                    self.lattice[query.rng.random_range(0..self.lattice.len())];
+                let via = Config {
+                    span,
+                    delta,
+                    phi,
+                    ..from
+                };
+                let there = Config {
+                    span,
+                    delta,
+                    phi,
+                    ..to
+                };
                 if via != from
                     && query.validity.check_state(&via).is_ok()
                     && query.validity.check_motion(&from, &via)

@@ -9,9 +9,9 @@ use rerun::{LineStrips2D, Points2D, Radius, RecordingStream, Scalars, Transform3
 
 use crate::geometry::Point;
 use crate::model::{ChainModel, ObjectModel, ShapeModel};
-use crate::placement::{densify, world_curve};
+use crate::placement::{densify, gripper_outlines, world_curve};
 use crate::planning::SearchObserver;
-use crate::scene::Scene;
+use crate::scene::{Held, Scene};
 use crate::space::{Config, StateSpace};
 
 /// The entity paths of a plan's recording.
@@ -37,8 +37,14 @@ pub mod entity {
     /// A robot fitted onto the curve at each step (`plan --record-chain N`): modules and
     /// joints.
     pub const CHAIN: &str = "world/solution/chain";
+    /// Both grippers of an object held at both ends, at each step (and in the scene's
+    /// start and goal: `world/scene/{start,goal}/grippers`).
+    pub const GRIPPERS: &str = "world/solution/grippers";
     /// Curvature energy of the curve at each step.
     pub const ENERGY: &str = "energy";
+    /// An object held at both ends: its stability margin at each step (the Jacobi
+    /// determinant at the far end, scaled by the straight rod's; positive: stable).
+    pub const STABILITY: &str = "stability";
     pub const ITERATION: &str = "iteration";
     pub const STEP: &str = "step";
 }
@@ -81,6 +87,8 @@ pub struct PlanLog<'r> {
     model: &'r ObjectModel,
     samples: usize,
     chain: Option<&'r ChainModel>,
+    /// Gripper size, for an object held at both ends.
+    grippers: Option<f64>,
 }
 
 /// Drawn width of curves: a fixed on-screen width, since the object's own radius is
@@ -97,6 +105,10 @@ impl<'r> PlanLog<'r> {
             model,
             samples: model.samples().max(32),
             chain: None,
+            grippers: match model {
+                ObjectModel::Held(m) => Some(0.06 * m.length()),
+                _ => None,
+            },
         }
     }
 
@@ -113,7 +125,7 @@ impl<'r> PlanLog<'r> {
 
     /// The blueprint and the static scene: workspace, obstacles, start and goal curves.
     pub fn scene(&self, scene: &Scene) {
-        let layout = Horizontal::new([
+        let mut views = vec![
             Spatial2DView::new(format!("{} (plane)", scene.name))
                 .with_origin("/")
                 .with_contents(["/world/**"])
@@ -122,8 +134,21 @@ impl<'r> PlanLog<'r> {
                 .with_origin("/")
                 .with_contents([format!("/{}", entity::ENERGY)])
                 .into(),
-        ])
-        .with_column_shares([3.0, 1.0]);
+        ];
+        if scene.object.held == Held::Both {
+            views.push(
+                TimeSeriesView::new("stability margin")
+                    .with_origin("/")
+                    .with_contents([format!("/{}", entity::STABILITY)])
+                    .into(),
+            );
+        }
+        let shares = if views.len() == 3 {
+            vec![3.0, 1.0, 1.0]
+        } else {
+            vec![3.0, 1.0]
+        };
+        let layout = Horizontal::new(views).with_column_shares(shares);
         let blueprint =
             Blueprint::new(layout).with_time_panel(TimePanel::new().with_timeline(entity::STEP));
         blueprint
@@ -179,6 +204,33 @@ impl<'r> PlanLog<'r> {
                     .with_draw_order(layer::ENDS),
             )
             .ok();
+            if let Some(jaws) = self.jaws(q) {
+                s.log_static(
+                    format!("{path}/grippers"),
+                    &jaws.with_colors([color]).with_draw_order(layer::ENDS),
+                )
+                .ok();
+            }
+        }
+    }
+
+    /// The grippers' outlines at `q` (an object held at both ends only).
+    fn jaws(&self, q: &Config) -> Option<LineStrips2D> {
+        let size = self.grippers?;
+        let [first, far] =
+            gripper_outlines(q, size).map(|jaw| jaw.iter().map(xy).collect::<Vec<_>>());
+        Some(LineStrips2D::new([first, far]).with_radii([Radius::new_ui_points(2.5)]))
+    }
+
+    /// The stability margin of `q`'s held equilibrium (`None` for other objects, or
+    /// where it has no shape).
+    fn stability_margin(&self, q: &Config) -> Option<f64> {
+        let ObjectModel::Held(m) = self.model else {
+            return None;
+        };
+        match m.solve(q).ok()?.stability().ok()? {
+            elastica::Stability::Stable { end_determinant } => Some(end_determinant),
+            elastica::Stability::Unstable { .. } => Some(0.0),
         }
     }
 
@@ -262,6 +314,16 @@ impl<'r> PlanLog<'r> {
             .ok();
             if let Some(chain) = self.chain {
                 self.log_chain(chain, q);
+            }
+            if let Some(jaws) = self.jaws(q) {
+                s.log(
+                    entity::GRIPPERS,
+                    &jaws.with_colors([SOLUTION]).with_draw_order(layer::CURVE),
+                )
+                .ok();
+            }
+            if let Some(margin) = self.stability_margin(q) {
+                s.log(entity::STABILITY, &Scalars::new([margin])).ok();
             }
             // Every state of a valid path has a shape.
             if let Ok(energy) = energy {

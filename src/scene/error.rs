@@ -51,6 +51,38 @@ pub enum Problem {
     )]
     StabilityNeedsElastica,
     #[error(
+        "unknown value \"{0}\": use \"one\" (clamped at one end, the other free) or \"both\" (two grippers)"
+    )]
+    UnknownHeld(String),
+    #[error(
+        "held = \"both\" needs model = \"elastica\" (inextensible): the object held by two grippers is the exact held rod"
+    )]
+    HeldNeedsElastica,
+    #[error(
+        "unknown value \"{0}\": use \"upper\" (the bulge to the first gripper's left, followed continuously), \"lower\" (to its right) or \"least-energy\" (the lower-energy bulge, which switches sides at phi = 0)"
+    )]
+    UnknownBranch(String),
+    #[error(
+        "is outside what branch = \"upper\" (the default) or \"lower\" can follow: their held shape is seeded by the analytic held beam, a graph over the span with a finite end slope, which needs span > 0 and |phi| < pi/2 ({0}); narrow the range, or set branch = \"least-energy\""
+    )]
+    BranchDomain(String),
+    #[error(
+        "held = \"both\" cannot be combined with a [robot] table: a robot is held at its base only"
+    )]
+    HeldRobot,
+    #[error(
+        "applies only to an object held at both ends: add held = \"both\" (and model = \"elastica\") or remove it"
+    )]
+    NeedsHeldBoth,
+    #[error(
+        "is required when held = \"both\": give span = [min, max], the far gripper's range along the first gripper's axis"
+    )]
+    SpanRequired,
+    #[error(
+        "cannot be false when held = \"both\": an object held at both ends is always required to be stable (remove the key)"
+    )]
+    HeldIsStable,
+    #[error(
         "the seeds {seed} and on for {runs} runs pass the largest seed (18446744073709551615); use a smaller --seed or fewer --runs"
     )]
     SeedOverflow { seed: u64, runs: u64 },

@@ -14,7 +14,7 @@ use toml::Spanned;
 use super::error::{Problem, SceneError};
 use super::index::ObstacleIndex;
 use super::obstacle::{Obstacle, ObstacleKind, check_simple_polygon};
-use super::{ObjectSpec, PlannerSettings, RobotSpec, Scene};
+use super::{Held, ObjectSpec, PlannerSettings, RobotSpec, Scene};
 use crate::geometry::{Point, wrap_angle};
 use crate::model::{ModelKind, ShapeModel};
 use crate::settings::MotionCheck;
@@ -76,6 +76,10 @@ struct ObjectFile {
     delta: Numbers,
     phi: Numbers,
     require_stable: Option<Spanned<bool>>,
+    held: Option<Spanned<String>>,
+    span: Option<Numbers>,
+    forbid_self_contact: Option<Spanned<bool>>,
+    branch: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -323,6 +327,41 @@ fn object(
     };
     let delta = src.interval(&o.delta, "object.delta")?;
     let phi = src.interval(&o.phi, "object.phi")?;
+    let held = held(src, o, model, robot_file.is_some())?;
+    let span = match (&o.span, held) {
+        (Some(s), Held::Both) => {
+            let span = src.interval(s, "object.span")?;
+            if let Some(&end) = [span.min, span.max].iter().find(|v| v.abs() >= length) {
+                let problem = Problem::OutsideRange {
+                    value: end,
+                    range: "span (the far gripper within the object's length)",
+                    min: -length,
+                    max: length,
+                };
+                return Err(src.error(s.span(), "object.span", problem));
+            }
+            span
+        }
+        (Some(s), Held::One) => {
+            return Err(src.error(s.span(), "object.span", Problem::NeedsHeldBoth));
+        }
+        (None, Held::Both) => {
+            let key = o.held.as_ref().map_or(0..0, |h| h.span());
+            return Err(src.error(key, "object.span", Problem::SpanRequired));
+        }
+        (None, Held::One) => Interval { min: 0.0, max: 0.0 },
+    };
+    let forbid_self_contact = match &o.forbid_self_contact {
+        Some(f) if *f.get_ref() && held != Held::Both => {
+            return Err(src.error(
+                f.span(),
+                "object.forbid_self_contact",
+                Problem::NeedsHeldBoth,
+            ));
+        }
+        Some(f) => *f.get_ref(),
+        None => false,
+    };
     let spec = ObjectSpec {
         length,
         radius,
@@ -340,10 +379,37 @@ fn object(
                     Problem::StabilityNeedsElastica,
                 ));
             }
+            Some(r) if !*r.get_ref() && held == Held::Both => {
+                return Err(src.error(r.span(), "object.require_stable", Problem::HeldIsStable));
+            }
             Some(r) => *r.get_ref(),
             None => false,
         },
+        held,
+        span,
+        forbid_self_contact,
+        branch: branch(src, o, held)?,
     };
+    if spec.held == Held::Both && spec.branch != elastica::HeldBranch::LeastEnergy {
+        // The chosen branch is seeded by the analytic held beam, a graph over the span.
+        let half_turn = std::f64::consts::FRAC_PI_2;
+        let span_key = o.span.as_ref().map_or(0..0, |s| s.span());
+        let outside = if span.min <= 0.0 {
+            let why = format!("span.min = {} is not above 0", span.min);
+            Some(("object.span", span_key, why))
+        } else {
+            [phi.min, phi.max]
+                .iter()
+                .find(|v| v.abs() >= half_turn)
+                .map(|end| {
+                    let why = format!("|phi| = {} is not below pi/2", end.abs());
+                    ("object.phi", o.phi.span(), why)
+                })
+        };
+        if let Some((key, at, why)) = outside {
+            return Err(src.error(at, key, Problem::BranchDomain(why)));
+        }
+    }
     let built = spec.model().map_err(|e| {
         let (key, span) = match (&e, &o.model) {
             (crate::model::ShapeError::ExtensibleElastica, Some(m)) => ("object.model", m.span()),
@@ -359,6 +425,55 @@ fn object(
         src.error(span, key, e.into())
     })?;
     Ok(spec)
+}
+
+/// `object.branch` (held at both ends only): "upper" (default), "lower" or
+/// "least-energy".
+fn branch(src: &Source, o: &ObjectFile, held: Held) -> Result<elastica::HeldBranch, SceneError> {
+    let Some(b) = &o.branch else {
+        return Ok(elastica::HeldBranch::Upper);
+    };
+    if held != Held::Both {
+        return Err(src.error(b.span(), "object.branch", Problem::NeedsHeldBoth));
+    }
+    match b.get_ref().as_str() {
+        "upper" => Ok(elastica::HeldBranch::Upper),
+        "lower" => Ok(elastica::HeldBranch::Lower),
+        "least-energy" => Ok(elastica::HeldBranch::LeastEnergy),
+        other => Err(src.error(
+            b.span(),
+            "object.branch",
+            Problem::UnknownBranch(other.to_string()),
+        )),
+    }
+}
+
+/// `object.held`: "one" (default) or "both", which needs the elastica and no robot.
+fn held(src: &Source, o: &ObjectFile, model: ModelKind, robot: bool) -> Result<Held, SceneError> {
+    let Some(h) = &o.held else {
+        return Ok(Held::One);
+    };
+    let held = match h.get_ref().as_str() {
+        "one" => Held::One,
+        "both" => Held::Both,
+        other => {
+            let problem = Problem::UnknownHeld(other.to_string());
+            return Err(src.error(h.span(), "object.held", problem));
+        }
+    };
+    if held == Held::Both {
+        let problem = if model != ModelKind::Elastica || o.extensible {
+            Some(Problem::HeldNeedsElastica)
+        } else if robot {
+            Some(Problem::HeldRobot)
+        } else {
+            None
+        };
+        if let Some(problem) = problem {
+            return Err(src.error(h.span(), "object.held", problem));
+        }
+    }
+    Ok(held)
 }
 
 fn robot(src: &Source, r: &RobotFile) -> Result<RobotSpec, SceneError> {
@@ -465,26 +580,26 @@ fn config(
     object: &ObjectSpec,
 ) -> Result<Config, SceneError> {
     let v = value.get_ref();
-    let a: [f64; 5] = v.as_slice().try_into().map_err(|_| {
-        src.error(
-            value.span(),
-            key,
-            Problem::Length {
-                expected: 5,
-                found: v.len(),
-            },
-        )
-    })?;
-    // theta0 is any finite angle; the rest are coordinates.
-    src.bounded(&value.span(), key, &[a[0], a[1], a[3], a[4]])?;
-    if !a[2].is_finite() {
-        return Err(src.error(value.span(), key, Problem::NonFinite(a[2])));
+    let expected = if object.held == Held::Both { 6 } else { 5 };
+    if v.len() != expected {
+        let found = v.len();
+        return Err(src.error(value.span(), key, Problem::Length { expected, found }));
     }
-    let q = Config {
-        theta: wrap_angle(a[2]),
-        ..Config::from_array(a)
+    // theta0 is any finite angle; the rest are coordinates.
+    let coordinates: Vec<f64> = [&v[..2], &v[3..]].concat();
+    src.bounded(&value.span(), key, &coordinates)?;
+    if !v[2].is_finite() {
+        return Err(src.error(value.span(), key, Problem::NonFinite(v[2])));
+    }
+    let q = match *v.as_slice() {
+        [x, y, theta, delta, phi] => Config::from_array([x, y, wrap_angle(theta), delta, phi]),
+        [x, y, theta, span, delta, phi] => {
+            Config::from_held_array([x, y, wrap_angle(theta), span, delta, phi])
+        }
+        _ => unreachable!("the length is checked above"),
     };
     for (v, range, interval) in [
+        (q.span, "object.span", object.span),
         (q.delta, "object.delta", object.delta),
         (q.phi, "object.phi", object.phi),
     ] {

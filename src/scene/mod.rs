@@ -13,9 +13,9 @@ pub use index::{Leaf, ObstacleIndex};
 pub use obstacle::{Obstacle, ObstacleKind, check_simple_polygon};
 
 use crate::model::ShapeError;
-use crate::model::{ChainModel, ModelKind, ObjectModel};
+use crate::model::{ChainModel, HeldModel, ModelKind, ObjectModel};
 use crate::settings::{Algorithm, MotionCheck};
-use crate::space::{Config, ConfigSpace, Interval, Workspace};
+use crate::space::{Config, ConfigSpace, Deformations, Interval, Workspace};
 
 /// The elastic object.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,6 +36,34 @@ pub struct ObjectSpec {
     pub robot: Option<RobotSpec>,
     /// Unstable equilibria are invalid states (the elastica).
     pub require_stable: bool,
+    /// Held at one end (the far end free) or at both (two grippers).
+    pub held: Held,
+    /// Sampling range of the span (held at both ends; `[0, 0]` otherwise).
+    pub span: Interval,
+    /// A curve that touches itself is an invalid state (held at both ends).
+    pub forbid_self_contact: bool,
+    /// Which equilibrium a pose held at both ends has, where it has two.
+    pub branch: elastica::HeldBranch,
+}
+
+/// How the object is held: the scene's `object.held`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Held {
+    /// Clamped at one end, the other free: `q = [x0, y0, theta0, delta, phi]`.
+    #[default]
+    One,
+    /// Held by two grippers: `q = [x0, y0, theta0, span, delta, phi]`, the second
+    /// gripper's pose relative to the first.
+    Both,
+}
+
+impl Held {
+    pub fn name(self) -> &'static str {
+        match self {
+            Held::One => "one",
+            Held::Both => "both",
+        }
+    }
 }
 
 /// The scene's `[robot]` table: equal rigid modules (width `2 radius`, round ends)
@@ -55,6 +83,14 @@ impl ObjectSpec {
     /// # Errors
     /// When the model cannot be built (a loaded scene's always can).
     pub fn model(&self) -> Result<ObjectModel, ShapeError> {
+        if self.held == Held::Both {
+            let held = HeldModel::new(self.length, self.samples)?.on_branch(self.branch);
+            return Ok(ObjectModel::Held(if self.forbid_self_contact {
+                held.forbid_self_contact(self.radius)
+            } else {
+                held
+            }));
+        }
         let curve = match ObjectModel::new(self.model, self.length, self.extensible, self.samples)?
         {
             ObjectModel::Elastica(m) if self.require_stable => {
@@ -142,12 +178,13 @@ impl Scene {
 
     /// The configuration space of the scene's object.
     pub fn space(&self) -> ConfigSpace {
-        ConfigSpace::new(
-            self.workspace,
-            self.object.delta,
-            self.object.phi,
-            self.object.length,
-        )
+        let o = &self.object;
+        let deformations = Deformations {
+            span: o.span,
+            delta: o.delta,
+            phi: o.phi,
+        };
+        ConfigSpace::with_deformations(self.workspace, deformations, o.length)
     }
 
     /// Validates a scene from its text; `path` only names it in messages.

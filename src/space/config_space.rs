@@ -3,26 +3,36 @@ use std::f64::consts::PI;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-use super::{Config, Interval, StateSpace, Workspace};
+use super::{Config, Deformations, EMBEDDING, Interval, StateSpace, Workspace};
 use crate::geometry::wrap_angle;
 
 /// Sampling ranges and metric weights of one scene's configurations.
 #[derive(Debug, Clone, Copy)]
 pub struct ConfigSpace {
     workspace: Workspace,
-    delta: Interval,
-    phi: Interval,
+    deformations: Deformations,
     length: f64,
 }
 
 impl ConfigSpace {
-    /// The space of an object of `length` whose clamped end stays in `workspace`, with
-    /// the given deformation ranges (all finite; the scene loader guarantees it).
+    /// The space of an object of `length` held at one end, whose clamped end stays in
+    /// `workspace`, with the given deformation ranges (all finite; the scene loader
+    /// guarantees it).
     pub fn new(workspace: Workspace, delta: Interval, phi: Interval, length: f64) -> ConfigSpace {
+        let span = Interval { min: 0.0, max: 0.0 };
+        ConfigSpace::with_deformations(workspace, Deformations { span, delta, phi }, length)
+    }
+
+    /// The space of an object of `length` with the given deformation ranges (a span range
+    /// of width 0 at 0 for an object held at one end).
+    pub fn with_deformations(
+        workspace: Workspace,
+        deformations: Deformations,
+        length: f64,
+    ) -> ConfigSpace {
         ConfigSpace {
             workspace,
-            delta,
-            phi,
+            deformations,
             length,
         }
     }
@@ -33,15 +43,15 @@ impl ConfigSpace {
     pub fn workspace(&self) -> &Workspace {
         &self.workspace
     }
-    /// The sampling ranges of delta and phi.
-    pub fn deformation_ranges(&self) -> (Interval, Interval) {
-        (self.delta, self.phi)
+    /// The sampling ranges of span, delta and phi.
+    pub fn deformation_ranges(&self) -> Deformations {
+        self.deformations
     }
 }
 
 impl StateSpace for ConfigSpace {
     /// A configuration uniform over the workspace (for the clamped end), the full circle
-    /// (theta0, in `[-pi, pi)`) and the scene's delta and phi ranges.
+    /// (theta0, in `[-pi, pi)`) and the scene's span, delta and phi ranges.
     fn sample(&self, rng: &mut ChaCha8Rng) -> Config {
         let range = |i: Interval, rng: &mut ChaCha8Rng| {
             if i.width() > 0.0 {
@@ -51,20 +61,31 @@ impl StateSpace for ConfigSpace {
             }
         };
         let (min, max) = (self.workspace.min, self.workspace.max);
+        let d = self.deformations;
+        let (x, y, theta) = (
+            rng.random_range(min.x..max.x),
+            rng.random_range(min.y..max.y),
+            rng.random_range(-PI..PI),
+        );
+        // A span of width 0 draws nothing: one-end scenes sample the same stream as
+        // before there was a span.
+        let span = range(d.span, rng);
         Config {
-            x: rng.random_range(min.x..max.x),
-            y: rng.random_range(min.y..max.y),
-            theta: rng.random_range(-PI..PI),
-            delta: range(self.delta, rng),
-            phi: range(self.phi, rng),
+            x,
+            y,
+            theta,
+            span,
+            delta: range(d.delta, rng),
+            phi: range(d.phi, rng),
         }
     }
 
     /// The Euclidean distance of [`ConfigSpace::embed`]: a measure, in scene units, of how
     /// far the curve moves. Translation moves every point by `|dp|`; a turn of theta0 moves
     /// the point one length out by the chord `2 l sin(dtheta / 2)`; delta moves the free
-    /// end laterally; phi bends the interior, whose points move at most about
-    /// `0.18 l dtan(phi)` (max |f2|), weighted here as `l / 4` per radian.
+    /// end laterally and span along the clamp's axis; phi bends the interior, whose points
+    /// move at most about `0.18 l dtan(phi)` (max |f2|), weighted here as `l / 4` per
+    /// radian.
     fn distance(&self, a: &Config, b: &Config) -> f64 {
         let (ea, eb) = (self.embed(a), self.embed(b));
         ea.iter()
@@ -87,29 +108,36 @@ impl StateSpace for ConfigSpace {
             x: lerp(a.x, b.x),
             y: lerp(a.y, b.y),
             theta: wrap_angle(a.theta + t * wrap_angle(b.theta - a.theta)),
+            span: lerp(a.span, b.span),
             delta: lerp(a.delta, b.delta),
             phi: lerp(a.phi, b.phi),
         }
     }
 
-    /// `[x0, y0, l cos theta0, l sin theta0, delta, l phi / 4]`, with the wrap-around of
-    /// theta0 built in. A deformation range of zero width would make its coordinate the
-    /// same for every configuration, which a k-d tree cannot split on; such a coordinate is
-    /// replaced by a vanishing multiple of x0 or y0 (it moves no distance by more than
-    /// 1e-9 of itself).
-    fn embed(&self, q: &Config) -> [f64; 6] {
+    /// `[x0, y0, l cos theta0, l sin theta0, span, delta, l phi / 4]`, with the
+    /// wrap-around of theta0 built in. A deformation range of zero width (the span of an
+    /// object held at one end) would make its coordinate the same for every
+    /// configuration, which a k-d tree cannot split on; such a coordinate is replaced by a
+    /// vanishing multiple of x0 or y0 (it moves no distance by more than 1e-9 of itself).
+    fn embed(&self, q: &Config) -> [f64; EMBEDDING] {
         let l = self.length;
         let (sin, cos) = q.theta.sin_cos();
-        let delta = if self.delta.width() > 0.0 {
-            q.delta
-        } else {
-            1e-9 * q.x
+        let d = self.deformations;
+        let or_vanishing = |range: Interval, v: f64, fallback: f64| {
+            if range.width() > 0.0 {
+                v
+            } else {
+                1e-9 * fallback
+            }
         };
-        let phi = if self.phi.width() > 0.0 {
-            0.25 * l * q.phi
-        } else {
-            1e-9 * q.y
-        };
-        [q.x, q.y, l * cos, l * sin, delta, phi]
+        [
+            q.x,
+            q.y,
+            l * cos,
+            l * sin,
+            or_vanishing(d.span, q.span, q.x + q.y),
+            or_vanishing(d.delta, q.delta, q.x),
+            or_vanishing(d.phi, 0.25 * l * q.phi, q.y),
+        ]
     }
 }

@@ -38,6 +38,12 @@ pub enum Uncertified {
         "no displacement bound for this motion (a robot, or an elastica change with no equilibrium along it)"
     )]
     Unbounded,
+    /// A model whose states can lose their shape between checked ones (stability):
+    /// its states along the motion are checked at the resolution first.
+    #[error(
+        "a state along the motion, checked at the resolution, is invalid (no stable equilibrium, or a collision)"
+    )]
+    InvalidAlong,
 }
 
 /// Largest displacement between matching points of two placed polylines.
@@ -204,7 +210,9 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
     /// toward an obstacle takes ever smaller steps and spends its budget before it reaches
     /// one), then [`ValidityChecker::certify`].
     pub fn check_certified(&mut self, a: &Config, b: &Config) -> bool {
-        self.check_discrete(a, b) && self.certify(a, b).is_ok()
+        // Certification itself checks discretely first for such models.
+        (self.model.shapes_checked_along_motions() || self.check_discrete(a, b))
+            && self.certify(a, b).is_ok()
     }
 
     /// Certifies the motion `a -> b` (`a` valid) by conservative advancement: a state at
@@ -214,6 +222,11 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
     /// found with a few bound evaluations (no extra shapes). The whole continuous motion of
     /// the whole continuous curve then keeps clearance > radius.
     ///
+    /// A model whose states can lose their shape between checked ones
+    /// ([`ShapeModel::shapes_checked_along_motions`]: stability) has its states along the
+    /// motion checked at the resolution first, as the discrete check does: clearance is
+    /// then certified all along, the shape's existence at the resolution.
+    ///
     /// # Errors
     /// No finite motion bound (a robot; an elastica change with no equilibrium along it),
     /// the first invalid state found, or a budget of `8 ceil(V / resolution) + 64` states
@@ -221,6 +234,16 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
     pub fn certify(&mut self, a: &Config, b: &Config) -> Result<Certificate, Uncertified> {
         if !self.model.certifiable() {
             return Err(Uncertified::Unbounded);
+        }
+        if self.model.shapes_checked_along_motions() && !self.check_discrete(a, b) {
+            // The discrete check also gives up past the deadline.
+            if self
+                .deadline
+                .is_some_and(|d| std::time::Instant::now() >= d)
+            {
+                return Err(Uncertified::Deadline { t: 0.0 });
+            }
+            return Err(Uncertified::InvalidAlong);
         }
         let before = self.counts.states;
         self.check_state(b)

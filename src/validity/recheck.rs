@@ -11,9 +11,9 @@ pub enum PathFault {
     #[error("the path is empty")]
     Empty,
     #[error("the path starts at {0:?}, not at the start")]
-    WrongStart([f64; 5]),
+    WrongStart(Vec<f64>),
     #[error("the path ends at {0:?}, not at the goal")]
-    WrongGoal([f64; 5]),
+    WrongGoal(Vec<f64>),
     #[error("motion {motion}, state {state} of {states}: {why}")]
     Invalid {
         motion: usize,
@@ -57,11 +57,12 @@ pub fn recheck_path(scene: &Scene, path: &[Config], spacing: f64) -> Result<(), 
     let (Some(first), Some(last)) = (path.first(), path.last()) else {
         return Err(PathFault::Empty);
     };
+    let held_both = scene.object.held == crate::scene::Held::Both;
     if *first != scene.start {
-        return Err(PathFault::WrongStart(first.to_array()));
+        return Err(PathFault::WrongStart(first.numbers(held_both)));
     }
     if *last != scene.goal {
-        return Err(PathFault::WrongGoal(last.to_array()));
+        return Err(PathFault::WrongGoal(last.numbers(held_both)));
     }
     let invalid = |motion, state, states, why| PathFault::Invalid {
         motion,

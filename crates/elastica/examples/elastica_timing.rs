@@ -4,7 +4,9 @@
 //! `cargo run --release --example elastica_timing`
 use std::time::Instant;
 
-use elastica::{displacement_bound, free_end, from_wrench, held};
+use elastica::{
+    displacement_bound, free_end, from_wrench, held, held_checked, held_displacement_bound,
+};
 
 struct Rng(u64);
 impl Rng {
@@ -141,6 +143,31 @@ fn main() {
         &poses,
         |&(x, y, p)| held(1.0, x, y, p, 64).map(|_| ()),
     );
+    time(
+        "stability() of the held shapes, same poses",
+        &pose_shapes,
+        |e| e.stability().map(|_| ()),
+    );
+    for (name, set) in [
+        ("planner-like poses", &poses),
+        ("random-wrench set", &wrench_set),
+    ] {
+        let (mut disagree, mut screened_unstable, mut unstable) = (0, 0, 0);
+        for &(x, y, p) in set.iter() {
+            let Ok((e, _, screened)) = held_checked(1.0, x, y, p, 64) else {
+                continue;
+            };
+            let stable = e.stability().is_ok_and(|s| s.is_stable());
+            disagree += usize::from(screened != stable);
+            screened_unstable += usize::from(!screened);
+            unstable += usize::from(!stable);
+        }
+        println!(
+            "held_checked screen vs stability(), {name}: {disagree} disagreements in {} \
+             (screen unstable {screened_unstable}, stability() unstable {unstable})",
+            set.len()
+        );
+    }
     let seeds: Vec<_> = poses
         .iter()
         .map(|&(x, y, p)| (x, y, p, elastica::analytic_held_seed(1.0, x, y, p)))
@@ -175,5 +202,22 @@ fn main() {
         "displacement_bound on a short sub-interval",
         &motions,
         |&(a, b)| displacement_bound(1.0, a, b).map(|_| ()),
+    );
+    let held_motions: Vec<_> = poses
+        .iter()
+        .take(500)
+        .map(|&(x, y, p)| {
+            let b = (
+                (x + rng.range(-0.01, 0.01)).clamp(0.5, 0.95),
+                (y + rng.range(-0.01, 0.01)).clamp(-0.3, 0.3),
+                (p + rng.range(-0.03, 0.03)).clamp(-0.8, 0.8),
+            );
+            ((x, y, p), b)
+        })
+        .collect();
+    time(
+        "held_displacement_bound on a short sub-interval",
+        &held_motions,
+        |&(a, b)| held_displacement_bound(1.0, a, b).map(|_| ()),
     );
 }

@@ -94,6 +94,29 @@ pub enum ElasticaError {
         /// Why not.
         reason: String,
     },
+    /// The independent held solves at two sample times of a motion
+    /// ([`held_displacement_bound`](crate::held_displacement_bound)) landed on different
+    /// equilibria: the points move farther between them than the motion's speed bound
+    /// allows. Splitting the motion does not help (the jump stays); the motion is not
+    /// continuous in this model.
+    #[error(
+        "the solved held equilibrium changes branch between t = {from} and t = {to} of the \
+         motion: a point of the rod moves {gap:e} between the two solves, more than the \
+         {allowed:e} the motion's speed bound allows, so held() picks another equilibrium \
+         (e.g. the opposite bulge) somewhere in between; the motion is not continuous in \
+         this model and splitting it does not help: treat it as a jump (not certifiable), \
+         or plan around the poses where the solved branch switches"
+    )]
+    BranchChange {
+        /// Start of the part of the motion (fraction `t`) where the branch changes.
+        from: f64,
+        /// Its end.
+        to: f64,
+        /// Largest distance a grid point moves between the two solves (length units).
+        gap: f64,
+        /// What the speed bound allows over that part (length units).
+        allowed: f64,
+    },
     /// An argument outside the domain of a closed form or of an analytic beam.
     #[error("{name} = {value} is outside the accepted domain: {accepted}")]
     Domain {

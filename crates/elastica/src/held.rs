@@ -7,7 +7,7 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 use crate::error::{ElasticaError, check_length, check_samples, finite};
 use crate::free_end::{self, end_state};
-use crate::held_seed::seed_wrench;
+use crate::held_seed::{HeldBranch, seed_wrench};
 use crate::newton::{self, FINAL_TOLERANCE, Shooting, Solution};
 use crate::shape::{Elastica, Variant};
 use crate::stability::DetScan;
@@ -138,7 +138,7 @@ pub fn analytic_held_seed(
     delta: f64,
     phi: f64,
 ) -> Result<[f64; 3], ElasticaError> {
-    seed_wrench(length, span, delta, phi)
+    seed_wrench(length, span, delta, phi, HeldBranch::LeastEnergy)
 }
 
 /// Newton's method (no fallback) for the held elastica from the seed `a0` (unit-rod
@@ -206,7 +206,7 @@ fn finish(
 /// (screened during Newton's last Jacobian integration, at a point within the last
 /// correction of the solution; confirm with [`Elastica::stability`]) is returned; when none is stable, the first converged one
 /// (check its stability). End conditions are met to 1e-12 of the length. Returns the
-/// strategy used beside the shape.
+/// strategy used beside the shape ([`held_checked`] also returns the screen's verdict).
 ///
 /// # Errors
 /// Non-finite input, `length <= 0`, `samples` outside `2..=10_000_000`, `|(span, delta)| >= length`
@@ -226,14 +226,69 @@ pub fn held(
     phi: f64,
     samples: usize,
 ) -> Result<(Elastica, HeldSeed), ElasticaError> {
+    held_checked(length, span, delta, phi, samples).map(|(shape, seed, _)| (shape, seed))
+}
+
+/// [`held`] with its stability screen's verdict: the same solve (the same shape, bit for
+/// bit, and the same strategy), and `true` when the returned equilibrium passed the
+/// conjugate-point screen `held` uses to prefer stable equilibria.
+///
+/// The screen scans the determinant of the held Jacobi test during Newton's last
+/// Jacobian integration (tolerance 1e-8, variational order 10, at a point within the last
+/// Newton correction of the solution) instead of re-integrating the returned shape, so it
+/// costs nothing extra; [`Elastica::stability`] is the accurate test (the two can differ
+/// near a fold, where `D(1)` is close to 0). `false` means no strategy found an
+/// equilibrium that passed the screen (the shape returned is then the first converged
+/// one, as in [`held`]).
+///
+/// # Errors
+/// As [`held`].
+pub fn held_checked(
+    length: f64,
+    span: f64,
+    delta: f64,
+    phi: f64,
+    samples: usize,
+) -> Result<(Elastica, HeldSeed, bool), ElasticaError> {
+    held_on(length, span, delta, phi, samples, HeldBranch::LeastEnergy)
+}
+
+/// [`held_checked`] seeded from the analytic held beam's member `branch` instead of the
+/// lower-energy one ([`HeldBranch::Upper`] follows one bulge continuously across
+/// `phi = 0`, where the lower-energy choice switches bulges). For [`HeldBranch::Upper`]
+/// and [`HeldBranch::Lower`] only Newton from that member's wrench is tried (no
+/// continuation fallbacks, which land on whichever equilibrium they reach): where it
+/// does not converge, or the analytic beam does not exist, the pose is an error
+/// ([`ElasticaError::NotConverged`] or [`ElasticaError::NoAnalyticHeld`]).
+///
+/// # Errors
+/// As [`held`].
+pub fn held_on(
+    length: f64,
+    span: f64,
+    delta: f64,
+    phi: f64,
+    samples: usize,
+    branch: HeldBranch,
+) -> Result<(Elastica, HeldSeed, bool), ElasticaError> {
     let (length, target) = check(length, span, delta, phi, samples)?;
-    let mut first: Option<(Elastica, HeldSeed)> = None;
-    let seed = analytic_held_seed(length, span, delta, phi).ok();
-    for strategy in [
-        HeldSeed::Analytic,
-        HeldSeed::AnalyticContinuation,
-        HeldSeed::FreeEndContinuation,
-    ] {
+    let mut first: Option<(Elastica, HeldSeed, bool)> = None;
+    let seed = match (branch, seed_wrench(length, span, delta, phi, branch)) {
+        (_, Ok(a0)) => Some(a0),
+        (HeldBranch::LeastEnergy, Err(_)) => None,
+        (_, Err(e)) => return Err(e),
+    };
+    // A chosen branch is followed only from its own seed: the fallbacks start elsewhere
+    // and land on whichever equilibrium they reach (often the other bulge).
+    let strategies: &[HeldSeed] = match branch {
+        HeldBranch::LeastEnergy => &[
+            HeldSeed::Analytic,
+            HeldSeed::AnalyticContinuation,
+            HeldSeed::FreeEndContinuation,
+        ],
+        HeldBranch::Upper | HeldBranch::Lower => &[HeldSeed::Analytic],
+    };
+    for &strategy in strategies {
         let mut rec = Recorder::default();
         let shot = HeldShot::default();
         let solved = match (strategy, seed) {
@@ -272,12 +327,16 @@ pub fn held(
                 .is_ok_and(|s| s.is_stable()),
         };
         if stable {
-            return Ok((shape, strategy));
+            return Ok((shape, strategy, true));
         }
-        first.get_or_insert((shape, strategy));
+        first.get_or_insert((shape, strategy, false));
     }
     first.ok_or(ElasticaError::NotConverged {
-        problem: "held elastica (analytic seed, seed continuation and free-end continuation)",
+        problem: if branch == HeldBranch::LeastEnergy {
+            "held elastica (analytic seed, seed continuation and free-end continuation)"
+        } else {
+            "held elastica on the chosen branch (Newton from its analytic seed)"
+        },
         residual: f64::INFINITY,
         iterations: 0,
     })

@@ -34,7 +34,24 @@ pub fn analytic_held(
     delta: f64,
     phi: f64,
 ) -> Result<AnalyticBeam, ElasticaError> {
-    solve_lambda(length, span, delta, phi, None)
+    solve_lambda(length, span, delta, phi, None, HeldBranch::LeastEnergy)
+}
+
+/// Which of the analytic held beam's two members (the two roots `lambda` of the arc
+/// length, on either side of its minimiser) seeds a held solve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum HeldBranch {
+    /// The root of smaller `|lambda|` (lower small-slope energy), the positive one on a
+    /// tie: the lower-energy bulge. It switches sides where the two tie (`phi = 0`), so
+    /// the solved shape jumps there.
+    #[default]
+    LeastEnergy,
+    /// The larger root: the member bulging to `+y` of the other. Both roots move
+    /// continuously with the pose while they exist, so the solved shape does not switch
+    /// bulges across `phi = 0` (it may become unstable instead, where it would snap).
+    Upper,
+    /// The smaller root: the member bulging to `-y`.
+    Lower,
 }
 
 /// Basis values at the nodes of one composite rule on `[0, 1]`:
@@ -73,6 +90,7 @@ fn solve_lambda(
     delta: f64,
     phi: f64,
     level: Option<usize>,
+    branch: HeldBranch,
 ) -> Result<AnalyticBeam, ElasticaError> {
     let length = check_length(length)?;
     finite("span", span)?;
@@ -171,7 +189,18 @@ fn solve_lambda(
         }
         roots[k] = x;
     }
-    let lambda = if roots[0].abs() < roots[1].abs() {
+    // With tan(phi) = 0 the family is symmetric (l(lambda) = l(-lambda)) and the roots
+    // are +-lambda up to rounding: the tie goes to the positive root, deterministically
+    // (a strict comparison would pick by rounding noise, flipping the bulge from one
+    // delta to the next).
+    let (r0, r1) = (roots[0].abs(), roots[1].abs());
+    let lambda = if branch == HeldBranch::Upper {
+        roots[0].max(roots[1])
+    } else if branch == HeldBranch::Lower {
+        roots[0].min(roots[1])
+    } else if (r0 - r1).abs() <= 1e-12 * r0.max(r1) {
+        roots[0].max(roots[1])
+    } else if r0 < r1 {
         roots[0]
     } else {
         roots[1]
@@ -185,8 +214,9 @@ pub(crate) fn seed_wrench(
     span: f64,
     delta: f64,
     phi: f64,
+    branch: HeldBranch,
 ) -> Result<[f64; 3], ElasticaError> {
-    let beam = solve_lambda(length, span, delta, phi, Some(SEED_LEVEL))?;
+    let beam = solve_lambda(length, span, delta, phi, Some(SEED_LEVEL), branch)?;
     fit_wrench(&beam, length, SEED_LEVEL).ok_or_else(|| ElasticaError::NoAnalyticHeld {
         reason: "the curvature fit of the analytic held beam is degenerate".to_string(),
     })

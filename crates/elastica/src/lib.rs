@@ -6,10 +6,11 @@
 //! angle (radians, not limited to a quarter turn). Curvature energy
 //! `CE = integral of kappa^2 ds`; strain energy `EI / 2 * CE`.
 //!
-//! Entry points: [`free_end`], [`held`] (and [`held_from_seed`], [`analytic_held_seed`]),
-//! [`Elastica::stability`], [`Elastica::loads`], [`cubic_loads`], [`analytic_held`],
-//! [`AnalyticBeam`], the elliptic integrals in [`elliptic`], the closed forms in
-//! [`cantilever`], [`discrete_refinement`] and [`displacement_bound`].
+//! Entry points: [`free_end`], [`held`] (and [`held_checked`], [`held_from_seed`],
+//! [`analytic_held_seed`]), [`Elastica::stability`], [`Elastica::loads`], [`cubic_loads`],
+//! [`analytic_held`], [`AnalyticBeam`], the elliptic integrals in [`elliptic`], the closed
+//! forms in [`cantilever`], [`discrete_refinement`], and the motion bounds
+//! [`displacement_bound`] and [`held_displacement_bound`].
 
 #![warn(missing_docs)]
 
@@ -31,10 +32,14 @@ pub use beam::{AnalyticBeam, BeamModel, SlopeConvention};
 pub use discrete::{DiscreteCurve, DiscreteEnds, discrete_refinement};
 pub use error::ElasticaError;
 pub use free_end::{free_end, free_end_from_loads};
-pub use held::{HeldSeed, analytic_held_seed, from_wrench, held, held_from_seed};
-pub use held_seed::analytic_held;
+pub use held::{
+    HeldSeed, analytic_held_seed, from_wrench, held, held_checked, held_from_seed, held_on,
+};
+pub use held_seed::{HeldBranch, analytic_held};
 pub use loads::{Loads, cubic_loads};
-pub use motion::{MotionBound, SAFETY, displacement_bound};
+pub use motion::{
+    MotionBound, SAFETY, displacement_bound, held_displacement_bound, held_displacement_bound_on,
+};
 pub use shape::{CurvePoint, Elastica, Variant};
 pub use stability::Stability;
 pub mod cantilever;

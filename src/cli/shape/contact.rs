@@ -153,6 +153,7 @@ pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
     let base = |span: f64, arc: f64, energy: f64, points: Vec<Point2<f64>>, loads| ShapeReport {
         model: args.model,
         extensible: args.extensible,
+        held: "one",
         length: args.length,
         delta: args.delta,
         phi: args.phi,

@@ -1,0 +1,62 @@
+//! An independent recheck of a state of an object held at both ends.
+
+use beamplan::geometry::{Point, segment_segment_distance_sq};
+use beamplan::scene::{ObstacleKind, Scene};
+use beamplan::space::Config;
+
+/// The held elastica (on the scene's branch) solved again at 129 points meets the far gripper's pose to 1e-9, is
+/// stable by the full conjugate-point test, and keeps every segment clear of the
+/// workspace bounds and of the (rectangular) obstacles by more than the radius.
+pub fn recheck_held_state(scene: &Scene, q: &Config) -> Result<(), String> {
+    let o = &scene.object;
+    let (rod, _, _) = elastica::held_on(o.length, q.span, q.delta, q.phi, 129, o.branch)
+        .map_err(|e| e.to_string())?;
+    let tip = rod.tip();
+    if (tip.x - q.span).abs() > 1e-9 || (tip.y - q.delta).abs() > 1e-9 {
+        return Err(format!("tip {tip:?}"));
+    }
+    if !rod.stability().map_err(|e| e.to_string())?.is_stable() {
+        return Err("unstable".into());
+    }
+    let (sin, cos) = q.theta.sin_cos();
+    let r = scene.object.radius;
+    let world: Vec<Point> = rod
+        .points()
+        .iter()
+        .map(|p| Point::new(q.x + cos * p.x - sin * p.y, q.y + sin * p.x + cos * p.y))
+        .collect();
+    let (min, max) = (scene.workspace.min, scene.workspace.max);
+    for w in &world {
+        if w.x - r <= min.x || w.y - r <= min.y || w.x + r >= max.x || w.y + r >= max.y {
+            return Err(format!("outside the workspace at {w:?}"));
+        }
+    }
+    for o in &scene.obstacles {
+        let ObstacleKind::Rectangle { .. } = o.kind else {
+            return Err("the held scenes' obstacles are rectangles".into());
+        };
+        let corners = o.outline(0);
+        for s in world.windows(2) {
+            let inside = corners
+                .iter()
+                .zip(corners.iter().cycle().skip(1))
+                .all(|(a, b)| (b - a).perp(&(s[0] - a)) >= 0.0)
+                || corners
+                    .iter()
+                    .zip(corners.iter().cycle().skip(1))
+                    .all(|(a, b)| (b - a).perp(&(s[0] - a)) <= 0.0);
+            let distance = corners
+                .iter()
+                .zip(corners.iter().cycle().skip(1))
+                .map(|(a, b)| segment_segment_distance_sq(&s[0], &s[1], a, b).sqrt())
+                .fold(f64::INFINITY, f64::min);
+            if inside || distance <= r {
+                return Err(format!(
+                    "segment {:?} within {distance} of obstacle {}",
+                    s[0], o.index
+                ));
+            }
+        }
+    }
+    Ok(())
+}
