@@ -5,7 +5,8 @@
 use std::time::Instant;
 
 use elastica::{
-    displacement_bound, free_end, from_wrench, held, held_checked, held_displacement_bound,
+    HeldBranch, displacement_bound, free_end, from_wrench, held, held_checked,
+    held_displacement_bound, held_on,
 };
 
 struct Rng(u64);
@@ -142,6 +143,11 @@ fn main() {
         "held, 64 points, poses span .5-.95, |delta|<.3, |phi|<.8",
         &poses,
         |&(x, y, p)| held(1.0, x, y, p, 64).map(|_| ()),
+    );
+    time(
+        "held_on(Upper) (the planner's), same poses",
+        &poses,
+        |&(x, y, p)| held_on(1.0, x, y, p, 64, HeldBranch::Upper).map(|_| ()),
     );
     time(
         "stability() of the held shapes, same poses",

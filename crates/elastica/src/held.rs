@@ -1,7 +1,7 @@
 //! The held elastica: both end poses prescribed, arc length fixed. Unknowns: the three
 //! base-wrench coordinates `a = (a1, a2, a3)` (Bretl and McCarthy's planar chart).
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
@@ -11,7 +11,7 @@ use crate::held_seed::{HeldBranch, seed_wrench};
 use crate::newton::{self, FINAL_TOLERANCE, Shooting, Solution};
 use crate::shape::{Elastica, Variant};
 use crate::stability::DetScan;
-use crate::taylor::{self, DT, DX, DY, Recorder, T, Tee, X, Y};
+use crate::taylor::{self, DK, DT, DX, DY, Observer, Recorder, StepData, T, Tee, X, Y};
 
 /// Order of the variational series in Newton's Jacobian.
 const NEWTON_VAR_ORDER: usize = 10;
@@ -26,6 +26,52 @@ const NEWTON_VAR_ORDER: usize = 10;
 pub(crate) struct HeldShot {
     stable: Cell<Option<bool>>,
     scan: Cell<bool>,
+    /// The last accurate base shot's variational columns, for [`Shooting::polish`].
+    linear: RefCell<Linear>,
+}
+
+/// Order of the variational columns integrated beside an accurate base shot. They
+/// only carry a correction of at most [`LINEAR_RESIDUAL`] times the Jacobian's inverse,
+/// so a relative error of about 1e-6 (order 6 at the accurate step, `h` about 0.155 times
+/// the radius of convergence: `0.155^7 = 2e-6` per step) is negligible; where the
+/// truncation is worse, `polish`'s guard declines.
+const LINEAR_VAR_ORDER: usize = 6;
+/// Coefficients kept per column series.
+const LINEAR_NCOEF: usize = LINEAR_VAR_ORDER + 1;
+/// Largest residual that [`Shooting::polish`] removes by the linear correction instead
+/// of another shot: the neglected second-order term is about `K r^2` with Newton's
+/// quadratic constant `K` (0.1 to 15 on planner-like poses), below 1e-14 here.
+const LINEAR_RESIDUAL: f64 = 1e-8;
+
+/// Largest disagreement of the two Jacobians' predicted residuals accepted by
+/// [`Shooting::polish`].
+const POLISH_CHECK: f64 = 1e-13;
+
+/// One step's columns `[dtheta, dk, dx, dy]` (truncated series) per wrench coordinate.
+type LinearStep = [[[f64; LINEAR_NCOEF]; 4]; 3];
+
+/// The variational columns of the last accurate base shot and where it was taken.
+#[derive(Default)]
+struct Linear {
+    at: Option<[f64; 3]>,
+    jacobian: Matrix3<f64>,
+    steps: Vec<LinearStep>,
+}
+
+/// Records the base shape into a [`Recorder`] and the columns' series beside it.
+struct LinearRecorder<'a> {
+    rec: &'a mut Recorder,
+    steps: &'a mut Vec<LinearStep>,
+}
+
+impl Observer<3> for LinearRecorder<'_> {
+    #[inline]
+    fn step(&mut self, d: &StepData<'_, 3>) {
+        self.rec.step(d);
+        self.steps.push(std::array::from_fn(|j| {
+            std::array::from_fn(|r| std::array::from_fn(|n| d.var[j][r][n]))
+        }));
+    }
 }
 
 /// Residual below which the next Jacobian shot scans for conjugate points.
@@ -40,6 +86,31 @@ impl Shooting<3> for HeldShot {
         tolerance: f64,
     ) -> Result<(SVector<f64, 3>, Option<SMatrix<f64, 3, 3>>), ElasticaError> {
         let a = [u[0], u[1], u[2]];
+        if !jacobian && tolerance == taylor::TOLERANCE {
+            // An accurate chord shot: the columns beside it (about 0.4 us of 3.6) let
+            // `polish` replace the next shot by a linear correction. The base series are
+            // the same bits as without them.
+            let mut linear = self.linear.borrow_mut();
+            let Linear {
+                at,
+                jacobian,
+                steps,
+            } = &mut *linear;
+            *at = None;
+            steps.clear();
+            // Room for a typical integration, as the recorder's (one allocation per solve).
+            steps.reserve(32);
+            let end = taylor::integrate_with::<3, true, LINEAR_VAR_ORDER>(
+                a,
+                [0, 1, 2],
+                &mut LinearRecorder { rec, steps },
+                tolerance,
+            )?;
+            let (e, j) = held_end(&end);
+            *at = Some(a);
+            *jacobian = j.expect("held_end returns a Jacobian");
+            return Ok((e, None));
+        }
         if !jacobian {
             let end = taylor::shoot_with::<0, false, 0>(a, [], rec, tolerance)?;
             return Ok((Vector3::new(end.base[X], end.base[Y], end.base[T]), None));
@@ -67,6 +138,52 @@ impl Shooting<3> for HeldShot {
 
     fn hint(&self, residual: f64) {
         self.scan.set(residual < SCAN_RESIDUAL);
+    }
+
+    /// The last Newton correction `du = -J^-1 r` from the accurate shot at `u` applied to
+    /// its recorded shape through the columns integrated with it (instead of a final
+    /// shot at `u + du`), when the residual is below [`LINEAR_RESIDUAL`]. The dense
+    /// output, the end and the wrench then describe the rod at `u + du` up to the
+    /// neglected `O(|du|^2)` and the columns' truncation, both far below the
+    /// integration's own error. The returned residual is that of the linear model, or
+    /// the check's disagreement when larger (at most 1e-13).
+    fn polish(
+        &self,
+        u: &SVector<f64, 3>,
+        r: &SVector<f64, 3>,
+        jacobian: &SMatrix<f64, 3, 3>,
+        rec: &mut Recorder,
+    ) -> Option<(SVector<f64, 3>, f64)> {
+        let linear = self.linear.borrow();
+        if linear.at != Some([u[0], u[1], u[2]])
+            || linear.steps.len() != rec.steps.len()
+            || r.amax() > LINEAR_RESIDUAL
+        {
+            return None;
+        }
+        let du = newton::solve(&linear.jacobian, &(-r))?;
+        // Guard on the truncated columns: Newton's own Jacobian (order 10, from the last
+        // coarse shot, within the last correction) must predict the same residual for
+        // `du` (they differ by about 1e-6 relative, i.e. 1e-14 here). Where the columns'
+        // truncation is not negligible (e.g. a weakly loaded rod covered in a few long
+        // steps) it does not, and a final shot is taken instead.
+        let check = r + jacobian * du;
+        if check.amax() > POLISH_CHECK {
+            return None;
+        }
+        // Dense series [x, y, theta, k] against column rows [dx, dy, dtheta, dk].
+        for (step, cols) in rec.steps.iter_mut().zip(&linear.steps) {
+            for (series, row) in step.series.iter_mut().zip([DX, DY, DT, DK]) {
+                for n in 0..LINEAR_NCOEF {
+                    series[n] +=
+                        du[0] * cols[0][row][n] + du[1] * cols[1][row][n] + du[2] * cols[2][row][n];
+                }
+            }
+        }
+        // The reported residual: the linear model's, or the two Jacobians' disagreement
+        // when larger (the model's own is at rounding level).
+        let model = r + linear.jacobian * du;
+        Some((u + du, model.amax().max(check.amax())))
     }
 }
 
@@ -389,4 +506,105 @@ pub fn from_wrench(length: f64, a: [f64; 3], samples: usize) -> Result<Elastica,
         samples,
         (0, 0.0),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The held shot without [`Shooting::polish`]: every solve ends with an accurate
+    /// shot at the final wrench, as before the linear finish existed.
+    struct Unpolished(HeldShot);
+
+    impl Shooting<3> for Unpolished {
+        fn shoot(
+            &self,
+            u: &SVector<f64, 3>,
+            rec: &mut Recorder,
+            jacobian: bool,
+            tolerance: f64,
+        ) -> Result<HeldShotResult, ElasticaError> {
+            self.0.shoot(u, rec, jacobian, tolerance)
+        }
+
+        fn hint(&self, residual: f64) {
+            self.0.hint(residual);
+        }
+    }
+
+    fn solve(
+        shot: &impl Shooting<3>,
+        (x, y, p): (f64, f64, f64),
+        a0: [f64; 3],
+    ) -> Option<Elastica> {
+        let mut rec = Recorder::default();
+        let target = Vector3::new(x, y, p);
+        let sol = newton::correct(
+            shot,
+            &target,
+            Vector3::from(a0),
+            FINAL_TOLERANCE,
+            &mut rec,
+            true,
+        )
+        .ok()?;
+        Some(finish(1.0, x, y, p, 64, sol, rec))
+    }
+
+    #[test]
+    fn linear_finish_agrees_with_a_final_shot() {
+        // Planner-like poses, both seeds the planner and `held` use: the same
+        // convergence verdict, the same equilibrium (positions to 2e-12: both meet the
+        // end conditions to 1e-12, and the wrench is ill-conditioned for compressed rods),
+        // and the finished shape is the rod of its wrench (re-integrated) to 1e-12,
+        // meeting the end conditions to 1e-12.
+        let mut state = 0x5eed_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut n, mut polished, mut worst_pos, mut worst_end) = (0, 0, 0.0f64, 0.0f64);
+        while n < 1000 {
+            let pose = (
+                0.5 + 0.45 * next(),
+                -0.3 + 0.6 * next(),
+                -0.8 + 1.6 * next(),
+            );
+            if pose.0.hypot(pose.1) >= 0.98 {
+                continue;
+            }
+            n += 1;
+            for branch in [HeldBranch::LeastEnergy, HeldBranch::Upper] {
+                let Ok(a0) = seed_wrench(1.0, pose.0, pose.1, pose.2, branch) else {
+                    continue;
+                };
+                let new = solve(&HeldShot::default(), pose, a0);
+                let old = solve(&Unpolished(HeldShot::default()), pose, a0);
+                assert_eq!(new.is_some(), old.is_some(), "{pose:?}");
+                let (Some(new), Some(old)) = (new, old) else {
+                    continue;
+                };
+                polished += usize::from(new.iterations() < old.iterations());
+                let exact = from_wrench(1.0, new.wrench(), 64).unwrap();
+                for ((u, v), w) in new.points().iter().zip(old.points()).zip(exact.points()) {
+                    worst_pos = worst_pos.max((u - v).norm());
+                    assert!((u - w).norm() <= 1e-12, "{pose:?}: {}", (u - w).norm());
+                }
+                let end = (exact.tip().x - pose.0)
+                    .abs()
+                    .max((exact.tip().y - pose.1).abs())
+                    .max((exact.tip_angle() - pose.2).abs());
+                worst_end = worst_end.max(end);
+                assert!(end <= FINAL_TOLERANCE, "{pose:?}: end residual {end}");
+            }
+        }
+        eprintln!(
+            "linear finish: {polished} solves polished, positions vs final shot {worst_pos:.2e}, \
+             end residual {worst_end:.2e}"
+        );
+        assert!(worst_pos <= 2e-12, "positions differ by {worst_pos}");
+        assert!(polished >= 1500, "polished {polished}");
+    }
 }

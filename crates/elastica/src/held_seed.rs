@@ -117,7 +117,7 @@ fn solve_lambda(
     // quadratically, so after a step below 1e-10 the error is far below rounding: the
     // seed stops there, one iteration earlier than the library's analytic beam.
     let stop = if level.is_some() {
-        [1e-10, 1e-10]
+        [1e-6, 1e-10]
     } else {
         [1e-15, 1e-14]
     };
@@ -145,8 +145,10 @@ fn solve_lambda(
     };
     // Minimiser of the convex l(lambda): Newton on l'(lambda), l'' > 0.
     let mut lam = 0.0;
+    let mut curvature = f64::NAN;
     for _ in 0..100 {
         let (_, d1, d2) = arc(lam, [false, true, true]);
+        curvature = d2;
         let step = d1 / d2;
         if !step.is_finite() {
             break;
@@ -165,10 +167,25 @@ fn solve_lambda(
             ),
         });
     }
-    // Roots on both sides: Newton from outside (convexity makes it monotone).
-    let mut roots = [0.0; 2];
-    for (k, sign) in [-1.0f64, 1.0].into_iter().enumerate() {
-        let mut x = lam + sign * 2.0 * lambda_bound.max(lam.abs());
+    // Roots on both sides: Newton from outside (convexity makes it monotone). A chosen
+    // member needs only its own side (the root left of the minimiser is the smaller one):
+    // the other root's Newton is a third of the seed's cost.
+    let mut roots = [f64::NAN; 2];
+    let sides: &[(usize, f64)] = match branch {
+        HeldBranch::LeastEnergy => &[(0, -1.0), (1, 1.0)],
+        HeldBranch::Upper => &[(1, 1.0)],
+        HeldBranch::Lower => &[(0, -1.0)],
+    };
+    // Start: the root of the quadratic model at the minimiser (its curvature from the
+    // last Newton iteration there), which saves the first iterations from far outside;
+    // Newton on a convex function from inside a root jumps past it, then is monotone.
+    let model = (2.0 * (length - l_min) / curvature).sqrt();
+    for &(k, sign) in sides {
+        let mut x = if model.is_finite() {
+            lam + sign * model.max(1e-3 * (1.0 + lam.abs()))
+        } else {
+            lam + sign * 2.0 * lambda_bound.max(lam.abs())
+        };
         let mut converged = false;
         for _ in 0..200 {
             let (l, d1, _) = arc(x, [true, true, false]);
@@ -195,9 +212,9 @@ fn solve_lambda(
     // delta to the next).
     let (r0, r1) = (roots[0].abs(), roots[1].abs());
     let lambda = if branch == HeldBranch::Upper {
-        roots[0].max(roots[1])
+        roots[1]
     } else if branch == HeldBranch::Lower {
-        roots[0].min(roots[1])
+        roots[0]
     } else if (r0 - r1).abs() <= 1e-12 * r0.max(r1) {
         roots[0].max(roots[1])
     } else if r0 < r1 {

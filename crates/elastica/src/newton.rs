@@ -34,6 +34,21 @@ pub(crate) trait Shooting<const N: usize> {
     /// conjugate points only when close to convergence).
     fn hint(&self, _residual: f64) {}
 
+    /// Finishes a solve without another integration, if the problem can: called with the
+    /// point `u`, its residual vector `r` (from an accurate shot, recorded in `rec`) when
+    /// that residual is above the final tolerance, and the Jacobian Newton is using (from
+    /// an earlier, coarse shot). Returns the corrected point and an estimate of its
+    /// residual, having corrected `rec` to its shape.
+    fn polish(
+        &self,
+        _u: &SVector<f64, N>,
+        _r: &SVector<f64, N>,
+        _jacobian: &SMatrix<f64, N, N>,
+        _rec: &mut Recorder,
+    ) -> Option<(SVector<f64, N>, f64)> {
+        None
+    }
+
     /// The predictor from the start of a continuation (`t = 0`) to the end conditions
     /// `target`, if the problem has a better one than the tangent.
     fn seed(&self, _target: &SVector<f64, N>) -> Option<SVector<f64, N>> {
@@ -170,6 +185,7 @@ fn max_norm<const N: usize>(v: &SVector<f64, N>) -> f64 {
 /// the predictor was too far, and the step in `t` is halved), below `(1 - lambda / 4)
 /// |du|` when `damped` (Deuflhard's natural monotonicity test), halving `lambda` down to
 /// 1/64 otherwise. Fails on a singular Jacobian, a non-finite value or 16 iterations.
+/// A damped solve may end with [`Shooting::polish`] instead of a last shot.
 pub(crate) fn correct<const N: usize>(
     problem: &impl Shooting<N>,
     target: &SVector<f64, N>,
@@ -191,7 +207,7 @@ pub(crate) fn correct<const N: usize>(
     let mut jacobian = jac.ok_or(fail(f64::INFINITY, 1))?;
     let mut r = end - target;
     let mut shoots = 1;
-    for _ in 0..MAX_ITERATIONS {
+    for iteration in 0..MAX_ITERATIONS {
         let residual = max_norm(&r);
         if !residual.is_finite() {
             return Err(fail(residual, shoots));
@@ -205,6 +221,21 @@ pub(crate) fn correct<const N: usize>(
         let coarse = accurate != crate::taylor::TOLERANCE;
         if residual <= tolerance && !coarse {
             return Ok(solution);
+        }
+        // Only from a seed: a continuation's corrector may sit where the linear
+        // correction's second-order error is not negligible (large, ill-conditioned
+        // loads). Not in the last iteration, whose shot could not be checked (the same
+        // failures as with the shot).
+        if damped
+            && !coarse
+            && iteration + 1 < MAX_ITERATIONS
+            && let Some((u, residual)) = problem.polish(&u, &r, &jacobian, rec)
+        {
+            return Ok(Solution {
+                u,
+                residual,
+                ..solution
+            });
         }
         let du = solve(&jacobian, &(-r)).ok_or(fail(residual, shoots))?;
         let step = max_norm(&du);

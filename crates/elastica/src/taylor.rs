@@ -115,6 +115,41 @@ pub(crate) fn estrin(c: &Series, t: f64) -> f64 {
     (r0 + r1 * t8) + c[16] * (t8 * t8)
 }
 
+/// [`estrin`] of a series whose coefficients above `top` are zero (the truncated
+/// variational columns): the same expression tree with the terms that are exactly zero
+/// left out (`x + 0 * t = x`), so the same value, at a fraction of the work when
+/// `top < ORDER` (`top` is a constant at every call: the branches fold away).
+#[inline(always)]
+pub(crate) fn estrin_top(c: &Series, t: f64, top: usize) -> f64 {
+    const _: () = assert!(ORDER == 16);
+    let t2 = t * t;
+    let t4 = t2 * t2;
+    let t8 = t4 * t4;
+    // `None`: a sub-polynomial whose coefficients are all zero.
+    let p = |i: usize| {
+        if i > top {
+            None
+        } else if i == top {
+            Some(c[i])
+        } else {
+            Some(c[i] + c[i + 1] * t)
+        }
+    };
+    let join = |lo: Option<f64>, hi: Option<f64>, w: f64| match (lo, hi) {
+        (Some(lo), Some(hi)) => Some(lo + hi * w),
+        (lo, None) => lo,
+        (None, hi) => hi.map(|hi| 0.0 + hi * w),
+    };
+    let q0 = join(p(0), p(2), t2);
+    let q1 = join(p(4), p(6), t2);
+    let q2 = join(p(8), p(10), t2);
+    let q3 = join(p(12), p(14), t2);
+    let r0 = join(q0, q1, t4);
+    let r1 = join(q2, q3, t4);
+    let top16 = (top >= 16).then(|| c[16]);
+    join(join(r0, r1, t8), top16, t8 * t8).unwrap_or(0.0)
+}
+
 /// Hands every step to two observers.
 pub(crate) struct Tee<'a, A, B>(pub &'a mut A, pub &'a mut B);
 impl<const M: usize, A: Observer<M>, B: Observer<M>> Observer<M> for Tee<'_, A, B> {
@@ -230,7 +265,7 @@ pub(crate) fn integrate_with<const M: usize, const WITH_DX: bool, const VAR_ORDE
         }
         for (v, col) in var.iter_mut().zip(&vs) {
             for (x, c) in v.iter_mut().zip(col) {
-                *x = estrin(c, h);
+                *x = estrin_top(c, h, VAR_ORDER);
             }
         }
         if !state.iter().all(|v| v.is_finite()) {
