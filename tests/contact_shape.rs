@@ -1,21 +1,11 @@
 //! `beamplan shape --support ... | --surface ...`: the beams in contact, as a user runs
 //! them (the paper's Figs. 8 and 9 and Fig. 2's surfaces).
 
-use std::process::Command;
+mod common;
 
 fn shape(args: &[&str]) -> (i32, serde_json::Value, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_beamplan"))
-        .args(["shape", "--length", "1", "--extensible", "--json"])
-        .args(args)
-        .output()
-        .unwrap();
-    let code = out.status.code().unwrap();
-    let json = if code == 0 {
-        serde_json::from_slice(&out.stdout).unwrap()
-    } else {
-        serde_json::Value::Null
-    };
-    (code, json, String::from_utf8(out.stderr).unwrap())
+    let fixed = ["shape", "--length", "1", "--extensible", "--json"];
+    common::command::beamplan_json(&[&fixed[..], args].concat())
 }
 
 fn reactions(json: &serde_json::Value) -> Vec<f64> {

@@ -15,14 +15,7 @@ use beamplan::validity::{Invalidity, ValidityChecker};
 use common::command::scratch;
 
 fn pose(span: f64, delta: f64, phi: f64) -> Config {
-    Config {
-        x: 0.0,
-        y: 0.0,
-        theta: 0.0,
-        span,
-        delta,
-        phi,
-    }
+    Config::from_held_array([0.0, 0.0, 0.0, span, delta, phi])
 }
 
 #[test]

@@ -1,23 +1,13 @@
 //! `beamplan ik`: chains fitted onto the models' curves, as a user runs it.
 
+mod common;
+
 use std::process::Command;
 
 use beamplan::beam::{Beam, BeamModel};
 
 fn ik(args: &[&str]) -> (i32, serde_json::Value, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_beamplan"))
-        .arg("ik")
-        .args(args)
-        .arg("--json")
-        .output()
-        .unwrap();
-    let code = out.status.code().unwrap();
-    let json = if code == 0 {
-        serde_json::from_slice(&out.stdout).unwrap()
-    } else {
-        serde_json::Value::Null
-    };
-    (code, json, String::from_utf8(out.stderr).unwrap())
+    common::command::beamplan_json(&[&["ik"][..], args, &["--json"]].concat())
 }
 
 fn points(json: &serde_json::Value, key: &str) -> Vec<[f64; 2]> {

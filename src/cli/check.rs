@@ -6,7 +6,6 @@ use clap::Args;
 
 use super::CliError;
 use crate::scene::{Held, ObstacleKind, Scene};
-use crate::space::Config;
 use crate::validity::ValidityChecker;
 
 #[derive(Debug, Args)]
@@ -28,13 +27,13 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
             Ok(()) => writeln!(
                 out,
                 "{name} {}: valid",
-                format_config(&q, scene.object.held)
+                format_config(&scene.object.numbers(&q))
             )?,
             Err(why) => {
                 writeln!(
                     out,
                     "{name} {}: INVALID: {why}",
-                    format_config(&q, scene.object.held)
+                    format_config(&scene.object.numbers(&q))
                 )?;
                 invalid = invalid.or(Some((name, q, why)));
             }
@@ -45,18 +44,14 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
         Some((end, q, why)) => Err(CliError::InvalidEnd {
             path: scene.path.clone(),
             end,
-            q: q.numbers(scene.object.held == Held::Both),
+            q: scene.object.numbers(&q),
             why,
         }),
     }
 }
 
-fn format_config(q: &Config, held: Held) -> String {
-    let numbers: Vec<String> = q
-        .numbers(held == Held::Both)
-        .iter()
-        .map(f64::to_string)
-        .collect();
+fn format_config(numbers: &[f64]) -> String {
+    let numbers: Vec<String> = numbers.iter().map(f64::to_string).collect();
     format!("[{}]", numbers.join(", "))
 }
 
@@ -95,11 +90,7 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
             "held at both ends: span in [{}, {}], {} branch; unstable equilibria are invalid{}",
             o.span.min,
             o.span.max,
-            match o.branch {
-                elastica::HeldBranch::Upper => "upper",
-                elastica::HeldBranch::Lower => "lower",
-                elastica::HeldBranch::LeastEnergy => "least-energy",
-            },
+            crate::scene::branch_name(o.branch),
             if o.forbid_self_contact {
                 ", and so are curves that touch themselves"
             } else {

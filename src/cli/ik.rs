@@ -152,14 +152,7 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
     let shape_error = |e| CliError::ShapeFlags(flags.clone(), e);
     let model = ObjectModel::new(args.model, length, args.extensible, ELASTICA_SAMPLES)
         .map_err(shape_error)?;
-    let q = Config {
-        x: 0.0,
-        y: 0.0,
-        theta: 0.0,
-        span: 0.0,
-        delta,
-        phi,
-    };
+    let q = Config::from_array([0.0, 0.0, 0.0, delta, phi]);
     let curve = model.fitting_curve(&q).map_err(shape_error)?;
     let span = curve.point(1.0).x;
     if let (Some(x), false) = (target_x, args.extensible)

@@ -9,7 +9,7 @@ use crate::model::{ChainModel, ObjectModel};
 use crate::output::{Outputs, check_writable};
 use crate::planning::{Outcome, PlanRequest, Planned, SearchObserver, Stop, plan_scene};
 use crate::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
-use crate::scene::{Held, Problem, Scene};
+use crate::scene::{Problem, Scene};
 use crate::settings::{Algorithm, MotionCheck, ObjectiveKind};
 
 #[derive(Debug, Args)]
@@ -150,7 +150,7 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
         return Err(CliError::InvalidEnd {
             path: scene.path.clone(),
             end,
-            q: q.numbers(scene.object.held == Held::Both),
+            q: scene.object.numbers(&q),
             why: why.clone(),
         });
     }
@@ -218,7 +218,6 @@ fn reason(outcome: &Outcome, time_limit: f64) -> Option<String> {
 }
 
 fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFile {
-    let held_both = scene.object.held == Held::Both;
     let stats = planned.plan.stats;
     let solved = planned.solved();
     PathFile {
@@ -238,7 +237,11 @@ fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFil
                 joint_limit: r.joint_limit,
             }),
         }),
-        waypoints: planned.path.iter().map(|q| q.numbers(held_both)).collect(),
+        waypoints: planned
+            .path
+            .iter()
+            .map(|q| scene.object.numbers(q))
+            .collect(),
         reason: reason(&planned.plan.outcome, request.time_limit),
         motion_check: Some(planned.motion_check.name().into()),
         certified_margin: planned.certified_margin.filter(|m| m.is_finite()),
@@ -252,7 +255,11 @@ fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFil
         graph_size: stats.graph_size,
         path_length: solved.then_some(planned.length),
         energy: solved.then_some(planned.energy),
-        raw_waypoints: planned.raw.iter().map(|q| q.numbers(held_both)).collect(),
+        raw_waypoints: planned
+            .raw
+            .iter()
+            .map(|q| scene.object.numbers(q))
+            .collect(),
     }
 }
 

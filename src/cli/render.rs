@@ -6,7 +6,7 @@ use clap::Args;
 use super::path_file::PathFile;
 use super::{CliError, write_output};
 use crate::model::ShapeModel;
-use crate::scene::{Held, Scene};
+use crate::scene::Scene;
 use crate::space::Config;
 use crate::svg::{Style, render};
 
@@ -44,20 +44,13 @@ fn read_path(file: &PathBuf, scene: &Scene) -> Result<Option<Vec<Config>>, CliEr
     }
     let model = scene.object.model()?;
     let mut path = Vec::with_capacity(parsed.waypoints.len());
-    let held_both = scene.object.held == Held::Both;
+    let expected = scene.object.config_len();
     for (i, w) in parsed.waypoints.iter().enumerate() {
-        let q = match (w.as_slice(), held_both) {
-            (&[x, y, theta, delta, phi], false) => Config::from_array([x, y, theta, delta, phi]),
-            (&[x, y, theta, span, delta, phi], true) => {
-                Config::from_held_array([x, y, theta, span, delta, phi])
-            }
-            _ => {
-                return Err(bad(format!(
-                    "waypoint {i} {w:?} has {} numbers; this scene's configurations have {}",
-                    w.len(),
-                    if held_both { 6 } else { 5 }
-                )));
-            }
+        let Some(q) = Config::from_numbers(w).filter(|_| w.len() == expected) else {
+            return Err(bad(format!(
+                "waypoint {i} {w:?} has {} numbers; this scene's configurations have {expected}",
+                w.len()
+            )));
         };
         model.curve(&q, 2).map_err(|e| {
             bad(format!(

@@ -35,7 +35,7 @@ pub struct ShapeArgs {
     span: Option<f64>,
     /// With --span: which equilibrium, where there are two (as a scene's object.branch):
     /// upper (default), lower or least-energy.
-    #[arg(long, value_parser = ["upper", "lower", "least-energy"])]
+    #[arg(long, value_parser = crate::scene::BRANCHES.map(|(name, _)| name))]
     branch: Option<String>,
     /// Number of points along the curve (2 to 100000).
     #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u64).range(2..=100_000))]
@@ -166,11 +166,12 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
             let rod = match args.span {
                 None => elastica::free_end(args.length, args.delta, args.phi, samples),
                 Some(span) => {
-                    let branch = match args.branch.as_deref() {
-                        Some("lower") => elastica::HeldBranch::Lower,
-                        Some("least-energy") => elastica::HeldBranch::LeastEnergy,
-                        _ => elastica::HeldBranch::Upper,
-                    };
+                    // clap accepts only the names of BRANCHES.
+                    let branch = args
+                        .branch
+                        .as_deref()
+                        .and_then(crate::scene::branch_named)
+                        .unwrap_or(elastica::HeldBranch::Upper);
                     elastica::held_on(args.length, span, args.delta, args.phi, samples, branch)
                         .map(|(rod, _, _)| rod)
                 }

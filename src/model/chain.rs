@@ -127,14 +127,7 @@ mod tests {
     }
 
     fn q(delta: f64, phi: f64) -> Config {
-        Config {
-            x: 0.0,
-            y: 0.0,
-            theta: 0.0,
-            span: 0.0,
-            delta,
-            phi,
-        }
+        Config::from_array([0.0, 0.0, 0.0, delta, phi])
     }
 
     #[test]

@@ -436,16 +436,10 @@ fn branch(src: &Source, o: &ObjectFile, held: Held) -> Result<elastica::HeldBran
     if held != Held::Both {
         return Err(src.error(b.span(), "object.branch", Problem::NeedsHeldBoth));
     }
-    match b.get_ref().as_str() {
-        "upper" => Ok(elastica::HeldBranch::Upper),
-        "lower" => Ok(elastica::HeldBranch::Lower),
-        "least-energy" => Ok(elastica::HeldBranch::LeastEnergy),
-        other => Err(src.error(
-            b.span(),
-            "object.branch",
-            Problem::UnknownBranch(other.to_string()),
-        )),
-    }
+    super::branch_named(b.get_ref()).ok_or_else(|| {
+        let problem = Problem::UnknownBranch(b.get_ref().clone());
+        src.error(b.span(), "object.branch", problem)
+    })
 }
 
 /// `object.held`: "one" (default) or "both", which needs the elastica and no robot.
@@ -580,23 +574,20 @@ fn config(
     object: &ObjectSpec,
 ) -> Result<Config, SceneError> {
     let v = value.get_ref();
-    let expected = if object.held == Held::Both { 6 } else { 5 };
-    if v.len() != expected {
+    let expected = object.config_len();
+    let Some(q) = Config::from_numbers(v).filter(|_| v.len() == expected) else {
         let found = v.len();
         return Err(src.error(value.span(), key, Problem::Length { expected, found }));
-    }
+    };
     // theta0 is any finite angle; the rest are coordinates.
     let coordinates: Vec<f64> = [&v[..2], &v[3..]].concat();
     src.bounded(&value.span(), key, &coordinates)?;
     if !v[2].is_finite() {
         return Err(src.error(value.span(), key, Problem::NonFinite(v[2])));
     }
-    let q = match *v.as_slice() {
-        [x, y, theta, delta, phi] => Config::from_array([x, y, wrap_angle(theta), delta, phi]),
-        [x, y, theta, span, delta, phi] => {
-            Config::from_held_array([x, y, wrap_angle(theta), span, delta, phi])
-        }
-        _ => unreachable!("the length is checked above"),
+    let q = Config {
+        theta: wrap_angle(q.theta),
+        ..q
     };
     for (v, range, interval) in [
         (q.span, "object.span", object.span),

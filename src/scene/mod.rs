@@ -57,6 +57,26 @@ pub enum Held {
     Both,
 }
 
+/// The names of `object.branch` (and `shape --branch`), the default first.
+pub const BRANCHES: [(&str, elastica::HeldBranch); 3] = [
+    ("upper", elastica::HeldBranch::Upper),
+    ("lower", elastica::HeldBranch::Lower),
+    ("least-energy", elastica::HeldBranch::LeastEnergy),
+];
+
+/// The branch called `name` in [`BRANCHES`].
+pub fn branch_named(name: &str) -> Option<elastica::HeldBranch> {
+    BRANCHES.iter().find(|(n, _)| *n == name).map(|&(_, b)| b)
+}
+
+/// `branch`'s name in [`BRANCHES`].
+pub fn branch_name(branch: elastica::HeldBranch) -> &'static str {
+    BRANCHES
+        .iter()
+        .find(|(_, b)| *b == branch)
+        .map_or("upper", |&(n, _)| n)
+}
+
 impl Held {
     pub fn name(self) -> &'static str {
         match self {
@@ -77,6 +97,16 @@ pub struct RobotSpec {
 
 impl ObjectSpec {
     pub const DEFAULT_SAMPLES: usize = 64;
+
+    /// How many numbers this object's configurations have: 6 held at both ends, else 5.
+    pub fn config_len(&self) -> usize {
+        if self.held == Held::Both { 6 } else { 5 }
+    }
+
+    /// `q` as scene and path files write it for this object.
+    pub fn numbers(&self, q: &Config) -> Vec<f64> {
+        q.numbers(self.held == Held::Both)
+    }
 
     /// The object's shape model.
     ///

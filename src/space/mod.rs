@@ -53,6 +53,18 @@ impl Config {
         }
     }
 
+    /// The configuration of five numbers (held at one end) or six (with the span, held at
+    /// both), as scene and path files write them; `None` for another count.
+    pub fn from_numbers(v: &[f64]) -> Option<Config> {
+        match *v {
+            [x, y, theta, delta, phi] => Some(Config::from_array([x, y, theta, delta, phi])),
+            [x, y, theta, span, delta, phi] => {
+                Some(Config::from_held_array([x, y, theta, span, delta, phi]))
+            }
+            _ => None,
+        }
+    }
+
     /// `[x0, y0, theta0, delta, phi]` (the span is left out).
     pub fn to_array(self) -> [f64; 5] {
         [self.x, self.y, self.theta, self.delta, self.phi]

@@ -57,12 +57,11 @@ pub fn recheck_path(scene: &Scene, path: &[Config], spacing: f64) -> Result<(), 
     let (Some(first), Some(last)) = (path.first(), path.last()) else {
         return Err(PathFault::Empty);
     };
-    let held_both = scene.object.held == crate::scene::Held::Both;
     if *first != scene.start {
-        return Err(PathFault::WrongStart(first.numbers(held_both)));
+        return Err(PathFault::WrongStart(scene.object.numbers(first)));
     }
     if *last != scene.goal {
-        return Err(PathFault::WrongGoal(last.numbers(held_both)));
+        return Err(PathFault::WrongGoal(scene.object.numbers(last)));
     }
     let invalid = |motion, state, states, why| PathFault::Invalid {
         motion,

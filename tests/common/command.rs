@@ -24,3 +24,19 @@ pub fn beamplan_in(dir: &Path, args: &[&str]) -> (i32, String) {
         String::from_utf8(out.stderr).unwrap(),
     )
 }
+
+/// Runs `beamplan args` here: the exit status, its standard output as JSON when it
+/// succeeded (`null` otherwise), and what it wrote to stderr.
+pub fn beamplan_json(args: &[&str]) -> (i32, serde_json::Value, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_beamplan"))
+        .args(args)
+        .output()
+        .unwrap();
+    let code = out.status.code().unwrap();
+    let json = if code == 0 {
+        serde_json::from_slice(&out.stdout).unwrap()
+    } else {
+        serde_json::Value::Null
+    };
+    (code, json, String::from_utf8(out.stderr).unwrap())
+}
