@@ -154,6 +154,34 @@ fn held_state(c: &mut Criterion) {
     group.finish();
 }
 
+/// A state check of a cable that may rest on a peg (peg-drape): states sampled over the
+/// scene ("mixed": mostly free), and states resting on the peg (the tangent point's
+/// root search, each step an inextensible supported spline).
+fn contact_state(c: &mut Criterion) {
+    let scene = Scene::load(Path::new("scenes/peg-drape.toml")).unwrap();
+    let mixed = states(&scene, 512);
+    let resting: Vec<Config> = (0..64)
+        .map(|i| {
+            let g = scene.goal;
+            let (dx, dy) = ((i % 8) as f64 * 0.01 - 0.04, (i / 8) as f64 * 0.005 - 0.02);
+            Config::from_array([g.x + dx, g.y + dy, 0.0, 0.01 * dy, 0.0])
+        })
+        .collect();
+    let mut checker = ValidityChecker::new(&scene).unwrap();
+    assert!(resting.iter().all(|q| checker.check_state(q).is_ok()));
+    let mut group = c.benchmark_group("validity/contact");
+    for (name, queries) in [("mixed", &mixed), ("resting", &resting)] {
+        let mut i = 0;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                i += 1;
+                black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
+            })
+        });
+    }
+    group.finish();
+}
+
 /// Loading a scene with one wavy non-convex polygon of `n` vertices (parsing, the
 /// simplicity check and the index).
 fn polygon_load(c: &mut Criterion) {
@@ -186,6 +214,7 @@ criterion_group!(
     curved_slot,
     elastica_state,
     held_state,
+    contact_state,
     polygon_load
 );
 criterion_main!(benches);

@@ -27,7 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map_or_else(|| PathBuf::from("fig11_local_planner.rrd"), PathBuf::from);
     let scene = Scene::load(Path::new("scenes/fig11-open.toml"))?;
     let space = scene.space();
-    let beam = scene.object.model()?;
+    let beam = scene.model()?;
     let beamplan::model::ObjectModel::Graph(graph) = &beam else {
         return Err("the Fig. 11 scene's object is a beam model".into());
     };

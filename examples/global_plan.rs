@@ -37,7 +37,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for algorithm in [Algorithm::RrtConnect, Algorithm::TwoStage] {
         let file = out_dir.join(format!("global_plan_{}.rrd", algorithm.name()));
         let recording = Recording::create(&file)?;
-        let model = scene.object.model()?;
+        let model = scene.model()?;
         let log = PlanLog::new(recording.stream(), &model);
         log.scene(&scene);
         let mut search = log.search();

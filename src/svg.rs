@@ -50,7 +50,7 @@ fn points(curve: &[Point]) -> String {
 /// When a configuration of the path has no shape for the scene's object (a path planned on
 /// this scene always has).
 pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<String, ShapeError> {
-    let model = scene.object.model()?;
+    let model = scene.model()?;
     let (min, max) = (scene.workspace.min, scene.workspace.max);
     let (w, h) = (max.x - min.x, max.y - min.y);
     let pad = 0.03 * w.max(h);

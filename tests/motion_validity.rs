@@ -52,8 +52,9 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     let mut worst: f64 = 0.0;
     let (mut jumps, mut shapeless) = (0, 0);
-    // A robot's chain has no displacement bound (`tests/robot.rs`).
-    for scene in shipped().into_iter().filter(|s| s.object.robot.is_none()) {
+    // A robot's chain has no displacement bound (`tests/robot.rs`), nor an object resting
+    // on pegs (`tests/contact_planning.rs`).
+    for scene in shipped().into_iter().filter(Scene::motions_certifiable) {
         let mut checker = ValidityChecker::new(&scene).unwrap();
         // Unobstructed, so that the discrete check judges continuity alone.
         let open = Scene::parse(&scene.path, &free_of_obstacles(&scene)).unwrap();
@@ -174,8 +175,9 @@ fn certified_motions_are_never_found_in_collision_by_brute_force() {
     let mut rng = ChaCha8Rng::seed_from_u64(9);
     let (mut passed, mut rejected, mut discrete_passed, mut discrete_misses) = (0, 0, 0, 0);
     let mut islands = 0;
-    // A robot's motions are never certified (`tests/robot.rs`).
-    for scene in shipped().into_iter().filter(|s| s.object.robot.is_none()) {
+    // A robot's motions are never certified (`tests/robot.rs`), nor those of an object
+    // resting on pegs (`tests/contact_planning.rs`).
+    for scene in shipped().into_iter().filter(Scene::motions_certifiable) {
         let resolution = scene.planner.resolution;
         let space = scene.space();
         let mut certified = ValidityChecker::new(&scene).unwrap();
@@ -297,7 +299,7 @@ fn a_wall_thinner_than_the_resolution_slips_past_discrete_checks_only() {
 fn certify_ends_on_an_infinite_bound() {
     let text = "name = \"open\"\n[workspace]\nbounds = [[-5, -5], [5, 5]]\n[object]\nlength = 1\nmodel = \"elastica\"\ndelta = [-0.9, 0.9]\nphi = [-3, 3]\n[query]\nstart = [0, 0, 0, -0.85, 0.1]\ngoal = [0, 0, 0, -0.85, 0.1]\n";
     let scene = Scene::parse(std::path::Path::new("open.toml"), text).unwrap();
-    let model = scene.object.model().unwrap();
+    let model = scene.model().unwrap();
     let space = scene.space();
     let a = scene.start;
     // A valid end whose motion from `a` crosses end conditions with no equilibrium.

@@ -11,6 +11,7 @@ use beamplan::scene::{Held, Scene};
 use beamplan::settings::{Algorithm, MotionCheck, ObjectiveKind};
 use beamplan::space::Config;
 use beamplan::validity::{ValidityChecker, recheck_path};
+use common::contact::recheck_contact_state;
 use common::held::recheck_held_state;
 use common::scenes::{shipped, shipped_named};
 
@@ -32,7 +33,8 @@ fn request(scene: &Scene, algorithm: Algorithm, seed: u64) -> PlanRequest {
 /// Runs `algorithm` on `scene` as `beamplan plan` does for seeds 0..10 and returns the
 /// number solved; every solved run's final and search paths pass the recheck and carry a
 /// positive certified margin, and for an object held at both ends every state along the
-/// path (0.05 apart) is rechecked stable and clear by an independent solve.
+/// path (0.05 apart) is rechecked stable and clear by an independent solve, and for an
+/// object that may rest on pegs every state (0.01 apart) meets the contact conditions.
 fn solved_count(scene: &Scene, algorithm: Algorithm) -> usize {
     let mut solved = 0;
     for seed in 0..10 {
@@ -46,6 +48,12 @@ fn solved_count(scene: &Scene, algorithm: Algorithm) -> usize {
                 let dense = beamplan::placement::densify(&scene.space(), &planned.path, 0.05);
                 for q in &dense {
                     recheck_held_state(scene, q).unwrap_or_else(|e| panic!("{name} {q:?}: {e}"));
+                }
+            }
+            if scene.obstacles.iter().any(|o| o.contact) {
+                let dense = beamplan::placement::densify(&scene.space(), &planned.path, 0.01);
+                for q in &dense {
+                    recheck_contact_state(scene, q).unwrap_or_else(|e| panic!("{name} {q:?}: {e}"));
                 }
             }
             // A robot's motions are checked discretely (its scenes' default): no margin.
@@ -133,10 +141,11 @@ fn rrt_connect_solves_the_untuned_scenes() {
 fn rrt_connect_plans_with_the_elastica_on_the_shipped_scenes() {
     let mut planned = 0;
     for scene in shipped() {
-        // (A robot on the elastica is checked discretely, not certified: `tests/robot.rs`.)
+        // (A robot on the elastica is checked discretely, not certified: `tests/robot.rs`;
+        // contact pegs need the cubic.)
         if scene.object.extensible
             || scene.object.model == beamplan::model::ModelKind::Elastica
-            || scene.object.robot.is_some()
+            || !scene.motions_certifiable()
         {
             continue;
         }
@@ -395,7 +404,7 @@ fn two_stage_keeps_within_its_time_limit() {
 fn the_objective_integrates_the_energy_along_the_path() {
     let scene = shipped_named("fig11-open");
     let space = scene.space();
-    let model = scene.object.model().unwrap();
+    let model = scene.model().unwrap();
     let objective = Objective::new(ObjectiveKind::Deformation, &space, &model, 0.05);
     use beamplan::model::ShapeModel;
     use beamplan::planning::OptimizationObjective;

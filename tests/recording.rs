@@ -39,7 +39,7 @@ fn record_with_chain(
     let (stream, storage) = rerun::RecordingStreamBuilder::new("beamplan-test")
         .memory()
         .unwrap();
-    let model = scene.object.model().unwrap();
+    let model = scene.model().unwrap();
     let robot = chain.map(|n| ChainModel::new(model.clone(), n, None).unwrap());
     let log = PlanLog::new(&stream, &model).with_chain(robot.as_ref());
     log.scene(&scene);
@@ -145,7 +145,7 @@ fn observing_a_search_does_not_change_its_path() {
             ..PlanRequest::for_scene(&scene)
         };
         let stream = rerun::RecordingStream::disabled();
-        let model = scene.object.model().unwrap();
+        let model = scene.model().unwrap();
         let log = PlanLog::new(&stream, &model);
         let mut search = log.search();
         let observed = plan_scene(&scene, &request, Some(&mut search)).unwrap();

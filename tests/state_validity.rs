@@ -266,7 +266,7 @@ fn margins_match_parry_distances() {
     for samples in [2, 64] {
         let scene = scene(&format!("samples = {samples}"), &obstacles);
         let mut checker = ValidityChecker::new(&scene).unwrap();
-        let model = scene.object.model().unwrap();
+        let model = scene.model().unwrap();
         let space = scene.space();
         let mut local = Vec::new();
         let draws = if samples == 2 { 20_000 } else { 3_000 };

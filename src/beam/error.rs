@@ -76,10 +76,29 @@ pub enum ShapeError {
         limit: f64,
     },
     #[error(
-        "motions of a {model} cannot be certified (no displacement bound is derived for \
+        "motions of {model} cannot be certified (no displacement bound is derived for \
          it): use motion_check = \"discrete\" (or --motion-check discrete)"
     )]
     Uncertifiable { model: &'static str },
+    #[error("the cubic of an object that may rest on pegs: {0}")]
+    ContactShape(String),
+    #[error("the object cannot rest on contact obstacle {obstacle}: {why}")]
+    Contact { obstacle: usize, why: String },
+    #[error(
+        "resting on contact obstacle {obstacle} would need it to pull (reaction {reaction:e} \
+         per unit EI): the object lifts off there, so this configuration has no equilibrium"
+    )]
+    ContactPulls { obstacle: usize, reaction: f64 },
+    #[error(
+        "resting on contact obstacle {obstacle}, the object still enters it ({depth:e} deep) \
+         elsewhere: it would wrap around the peg, which is not modelled"
+    )]
+    ContactPenetrates { obstacle: usize, depth: f64 },
+    #[error(
+        "the object would rest on contact obstacles {first} and {second} at once: one contact \
+         at a time is modelled"
+    )]
+    TwoContacts { first: usize, second: usize },
 }
 
 impl From<elastica::ElasticaError> for ShapeError {

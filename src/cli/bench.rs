@@ -169,7 +169,7 @@ fn run_one(
         range: options.range,
         ..defaults
     };
-    super::refuse_robot_certification(scene, request.motion_check)?;
+    super::refuse_uncertifiable(scene, request.motion_check)?;
     let planned = plan_scene(scene, &request, None)?;
     if let Outcome::InvalidStart(why) | Outcome::InvalidGoal(why) = &planned.plan.outcome {
         return Err(CliError::InvalidEnds(scene.path.clone(), why.clone()));

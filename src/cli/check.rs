@@ -5,7 +5,9 @@ use std::process::ExitCode;
 use clap::Args;
 
 use super::CliError;
+use crate::model::ObjectModel;
 use crate::scene::{Held, ObstacleKind, Scene};
+use crate::space::Config;
 use crate::validity::ValidityChecker;
 
 #[derive(Debug, Args)]
@@ -26,8 +28,9 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
         match checker.check_state(&q) {
             Ok(()) => writeln!(
                 out,
-                "{name} {}: valid",
-                format_config(&scene.object.numbers(&q))
+                "{name} {}: valid{}",
+                format_config(&scene.object.numbers(&q)),
+                resting(checker.model(), &q)
             )?,
             Err(why) => {
                 writeln!(
@@ -47,6 +50,20 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
             q: scene.object.numbers(&q),
             why,
         }),
+    }
+}
+
+/// For an object that may rest on pegs: which one a valid state rests on.
+fn resting(model: &ObjectModel, q: &Config) -> String {
+    let ObjectModel::Contact(model) = model else {
+        return String::new();
+    };
+    match model.rest(q).map(|r| r.map(|r| r.contact)) {
+        Ok(Some(c)) => format!(
+            ", resting on obstacle {} at local ({:.6}, {:.6}), reaction {:.6} per unit EI",
+            c.obstacle, c.point.x, c.point.y, c.reaction
+        ),
+        _ => ", free (touching no contact peg)".into(),
     }
 }
 
@@ -131,7 +148,12 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
             ),
             ObstacleKind::Polygon { vertices } => format!("polygon of {} vertices", vertices.len()),
         };
-        writeln!(out, "  [{}] {what}", obstacle.index)?;
+        let contact = if obstacle.contact {
+            ", contact peg (the object may rest on it)"
+        } else {
+            ""
+        };
+        writeln!(out, "  [{}] {what}{contact}", obstacle.index)?;
     }
     let p = &scene.planner;
     writeln!(

@@ -83,16 +83,25 @@ enum Command {
     Ik(ik::IkArgs),
 }
 
-/// A robot's motions are checked discretely only: the refusal of any other mode, naming
-/// the scene and the mode.
-fn refuse_robot_certification(
+/// A robot's motions, and an object's resting on pegs, are checked discretely only: the
+/// refusal of any other mode, naming the scene and the mode.
+fn refuse_uncertifiable(
     scene: &crate::scene::Scene,
     mode: crate::settings::MotionCheck,
 ) -> Result<(), CliError> {
-    if scene.object.robot.is_some() && mode != crate::settings::MotionCheck::Discrete {
+    if !scene.motions_certifiable() && mode != crate::settings::MotionCheck::Discrete {
+        let why = if scene.object.robot.is_some() {
+            "a robot's motions are checked discretely only (its joints slide along the curve as it deforms, and no displacement bound is derived for them): use --motion-check discrete"
+        } else {
+            "an object resting on pegs is checked discretely only (its contact point can slide fast along a peg, and no displacement bound is derived for it): use --motion-check discrete"
+        };
         return Err(CliError::Flags(
-            format!("{} with --motion-check {}", scene.path.display(), mode.name()),
-            "a robot's motions are checked discretely only (its joints slide along the curve as it deforms, and no displacement bound is derived for them): use --motion-check discrete".into(),
+            format!(
+                "{} with --motion-check {}",
+                scene.path.display(),
+                mode.name()
+            ),
+            why.into(),
         ));
     }
     Ok(())

@@ -79,6 +79,21 @@ pub struct PathFile {
     /// The search's path before post-processing.
     #[serde(default)]
     pub raw_waypoints: Vec<Vec<f64>>,
+    /// Scenes with contact pegs: per waypoint, the peg it rests on, or null when free.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contacts: Option<Vec<Option<WaypointContact>>>,
+}
+
+/// The contact a waypoint rests on.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct WaypointContact {
+    /// Index in the scene's `[[obstacles]]` list.
+    pub obstacle: usize,
+    /// The contact point on the object's centre line, world coordinates.
+    pub point: [f64; 2],
+    /// The force the peg exerts on the object per unit EI, along the object's local +y
+    /// (its sign says which side the peg is on).
+    pub reaction: f64,
 }
 
 fn model_name<S: serde::Serializer>(model: &ModelKind, s: S) -> Result<S::Ok, S::Error> {

@@ -4,13 +4,14 @@ use std::process::ExitCode;
 use clap::Args;
 
 use super::CliError;
-use super::path_file::{ObjectReport, PathFile, RobotReport};
+use super::path_file::{ObjectReport, PathFile, RobotReport, WaypointContact};
 use crate::model::{ChainModel, ObjectModel};
 use crate::output::{Outputs, check_writable};
 use crate::planning::{Outcome, PlanRequest, Planned, SearchObserver, Stop, plan_scene};
 use crate::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
 use crate::scene::{Problem, Scene};
 use crate::settings::{Algorithm, MotionCheck, ObjectiveKind};
+use crate::space::Config;
 
 #[derive(Debug, Args)]
 pub struct PlanArgs {
@@ -106,7 +107,7 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
         motion_check: args.motion_check.unwrap_or(scene.planner.motion_check),
         range: args.range.map(|r| range_for(scene, r)).transpose()?,
     };
-    super::refuse_robot_certification(scene, request.motion_check)?;
+    super::refuse_uncertifiable(scene, request.motion_check)?;
     if args.record_chain.is_some() && args.rrd.is_none() && !args.spawn && args.connect.is_none() {
         return Err(CliError::Flags(
             "--record-chain".into(),
@@ -116,7 +117,7 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     for file in args.json.iter().chain(&args.rrd) {
         check_writable(file).map_err(|e| CliError::Write(file.clone(), e))?;
     }
-    let model = scene.object.model()?;
+    let model = scene.model()?;
     let recording = Recording::open(&Destinations {
         file: args.rrd.clone(),
         spawn: args.spawn,
@@ -217,6 +218,23 @@ fn reason(outcome: &Outcome, time_limit: f64) -> Option<String> {
     }
 }
 
+/// Per waypoint, the contact peg it rests on (`None` for a scene without contact pegs).
+fn waypoint_contacts(scene: &Scene, path: &[Config]) -> Option<Vec<Option<WaypointContact>>> {
+    let Ok(ObjectModel::Contact(model)) = scene.model() else {
+        return None;
+    };
+    let contact = |q: &Config| {
+        let c = model.rest(q).ok()??.contact;
+        let p = crate::geometry::place(&c.point, q.x, q.y, q.theta.sin_cos());
+        Some(WaypointContact {
+            obstacle: c.obstacle,
+            point: [p.x, p.y],
+            reaction: c.reaction,
+        })
+    };
+    Some(path.iter().map(contact).collect())
+}
+
 fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFile {
     let stats = planned.plan.stats;
     let solved = planned.solved();
@@ -260,6 +278,7 @@ fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFil
             .iter()
             .map(|q| scene.object.numbers(q))
             .collect(),
+        contacts: waypoint_contacts(scene, &planned.path),
     }
 }
 

@@ -42,7 +42,7 @@ fn read_path(file: &PathBuf, scene: &Scene) -> Result<Option<Vec<Config>>, CliEr
         eprintln!("warning: {} holds no path (solved: false)", file.display());
         return Ok(None);
     }
-    let model = scene.object.model()?;
+    let model = scene.model()?;
     let mut path = Vec::with_capacity(parsed.waypoints.len());
     let expected = scene.object.config_len();
     for (i, w) in parsed.waypoints.iter().enumerate() {

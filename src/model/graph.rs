@@ -4,7 +4,7 @@
 use std::f64::consts::FRAC_PI_2;
 
 use super::{MotionBound, Sampled, ShapeModel};
-use crate::beam::{Beam, BeamModel, ShapeError, ShapeSampler, Spacing};
+use crate::beam::{Beam, BeamModel, Shape, ShapeError, ShapeSampler, Spacing};
 use crate::geometry::Point;
 use crate::space::{Config, Interval};
 
@@ -35,6 +35,12 @@ impl GraphModel {
 
     pub fn beam(&self) -> &Beam {
         &self.beam
+    }
+
+    /// `shape`'s sample points (one of this model's shapes), as
+    /// [`ShapeModel::sample_into`] gives them.
+    pub fn sample_shape(&self, shape: &Shape, out: &mut Vec<Point>) {
+        self.sampler.sample_into(shape, out);
     }
 }
 

@@ -4,6 +4,7 @@
 //! [`ModelKind`]), touching nothing in validity or planning.
 
 mod chain;
+mod contact;
 mod elastica;
 mod fitting;
 mod graph;
@@ -15,6 +16,7 @@ use std::str::FromStr;
 /// Why a shape could not be computed (every model's).
 pub use crate::beam::ShapeError;
 pub use chain::ChainModel;
+pub use contact::{ActiveContact, ContactModel, ContactPeg, Resting};
 pub use elastica::ElasticaModel;
 pub use fitting::{BeamCurve, ElasticaCurve, ModelCurve};
 pub use graph::GraphModel;
@@ -24,9 +26,11 @@ use crate::beam::BeamModel;
 use crate::geometry::Point;
 use crate::space::{Config, Interval};
 
-/// What the rest of the program needs from a shape model. Every method reads only the
-/// configuration's deformation (`delta`, `phi`): the curve is in its local frame (clamped
-/// end at the origin, clamped tangent along +x).
+/// What the rest of the program needs from a shape model. The curve is in its local frame
+/// (clamped end at the origin, clamped tangent along +x). Every method reads only the
+/// configuration's deformation (`delta`, `phi`, and the span when held at both ends),
+/// except an object's that may rest on pegs ([`ContactModel`]): its shape depends on where
+/// the clamp is relative to them.
 pub trait ShapeModel {
     /// How many points [`ShapeModel::sample_into`] gives.
     fn samples(&self) -> usize;
@@ -161,6 +165,8 @@ pub enum ObjectModel {
     Held(HeldModel),
     /// A hyper-redundant robot fitted onto another model's curves.
     Chain(Box<ChainModel>),
+    /// The cubic resting on a scene's contact pegs.
+    Contact(Box<ContactModel>),
 }
 
 impl ObjectModel {
@@ -192,6 +198,7 @@ impl ShapeModel for ObjectModel {
             ObjectModel::Elastica(m) => m.samples(),
             ObjectModel::Held(m) => m.samples(),
             ObjectModel::Chain(m) => m.samples(),
+            ObjectModel::Contact(c) => c.samples(),
         }
     }
     #[inline]
@@ -201,6 +208,7 @@ impl ShapeModel for ObjectModel {
             ObjectModel::Elastica(m) => m.sample_into(q, out),
             ObjectModel::Held(m) => m.sample_into(q, out),
             ObjectModel::Chain(m) => m.sample_into(q, out),
+            ObjectModel::Contact(c) => c.sample_into(q, out),
         }
     }
     fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {
@@ -209,6 +217,7 @@ impl ShapeModel for ObjectModel {
             ObjectModel::Elastica(m) => m.curve(q, points),
             ObjectModel::Held(m) => m.curve(q, points),
             ObjectModel::Chain(m) => m.curve(q, points),
+            ObjectModel::Contact(c) => c.curve(q, points),
         }
     }
     fn energy(&self, q: &Config) -> Result<f64, ShapeError> {
@@ -217,6 +226,7 @@ impl ShapeModel for ObjectModel {
             ObjectModel::Elastica(m) => m.energy(q),
             ObjectModel::Held(m) => m.energy(q),
             ObjectModel::Chain(m) => m.energy(q),
+            ObjectModel::Contact(c) => c.energy(q),
         }
     }
     #[inline]
@@ -226,11 +236,13 @@ impl ShapeModel for ObjectModel {
             ObjectModel::Elastica(m) => m.motion_bound(a, b),
             ObjectModel::Held(m) => m.motion_bound(a, b),
             ObjectModel::Chain(m) => m.motion_bound(a, b),
+            ObjectModel::Contact(c) => c.motion_bound(a, b),
         }
     }
     fn certifiable(&self) -> bool {
         match self {
             ObjectModel::Chain(m) => m.certifiable(),
+            ObjectModel::Contact(m) => m.certifiable(),
             _ => true,
         }
     }
@@ -247,6 +259,7 @@ impl ShapeModel for ObjectModel {
             ObjectModel::Elastica(m) => m.check_ranges(delta, phi),
             ObjectModel::Held(m) => m.check_ranges(delta, phi),
             ObjectModel::Chain(m) => m.check_ranges(delta, phi),
+            ObjectModel::Contact(c) => c.check_ranges(delta, phi),
         }
     }
 }

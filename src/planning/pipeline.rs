@@ -100,9 +100,11 @@ pub fn plan_scene(
     let mut checker = ValidityChecker::new(scene)?
         .with_motion_check(request.motion_check)
         .with_deadline(deadline.deadline());
-    let model = scene.object.model()?;
+    let model = scene.model()?;
     if request.motion_check != MotionCheck::Discrete && !model.certifiable() {
-        return Err(ShapeError::Uncertifiable { model: "robot" });
+        return Err(ShapeError::Uncertifiable {
+            model: scene.uncertifiable_model(),
+        });
     }
     let space = scene.space();
     let step = request

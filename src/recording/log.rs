@@ -45,6 +45,11 @@ pub mod entity {
     /// An object held at both ends: its stability margin at each step (the Jacobi
     /// determinant at the far end, scaled by the straight rod's; positive: stable).
     pub const STABILITY: &str = "stability";
+    /// An object that may rest on pegs: the contact point at each step (cleared while the
+    /// object is free).
+    pub const CONTACT: &str = "world/solution/contact";
+    /// ... and the peg's reaction per unit EI (0 while free).
+    pub const REACTION: &str = "reaction";
     pub const ITERATION: &str = "iteration";
     pub const STEP: &str = "step";
 }
@@ -143,11 +148,18 @@ impl<'r> PlanLog<'r> {
                     .into(),
             );
         }
-        let shares = if views.len() == 3 {
-            vec![3.0, 1.0, 1.0]
-        } else {
-            vec![3.0, 1.0]
-        };
+        if matches!(self.model, ObjectModel::Contact(_)) {
+            views.push(
+                TimeSeriesView::new("contact reaction")
+                    .with_origin("/")
+                    .with_contents([format!("/{}", entity::REACTION)])
+                    .into(),
+            );
+        }
+        // The plane three times as wide as each time series.
+        let shares: Vec<f32> = (0..views.len())
+            .map(|i| if i == 0 { 3.0 } else { 1.0 })
+            .collect();
         let layout = Horizontal::new(views).with_column_shares(shares);
         let blueprint =
             Blueprint::new(layout).with_time_panel(TimePanel::new().with_timeline(entity::STEP));
@@ -232,6 +244,19 @@ impl<'r> PlanLog<'r> {
             elastica::Stability::Stable { end_determinant } => Some(end_determinant),
             elastica::Stability::Unstable { .. } => Some(0.0),
         }
+    }
+
+    /// For an object that may rest on pegs: `q`'s contact point (world) and reaction, or
+    /// `Some(None)` while free; `None` for other objects or where `q` has no shape.
+    fn contact(&self, q: &Config) -> Option<Option<(Point, f64)>> {
+        let ObjectModel::Contact(m) = self.model else {
+            return None;
+        };
+        let contact = m.rest(q).ok()?.map(|r| r.contact);
+        Some(contact.map(|c| {
+            let point = crate::geometry::place(&c.point, q.x, q.y, q.theta.sin_cos());
+            (point, c.reaction)
+        }))
     }
 
     /// An observer that logs the search on the `iteration` timeline.
@@ -324,6 +349,25 @@ impl<'r> PlanLog<'r> {
             }
             if let Some(margin) = self.stability_margin(q) {
                 s.log(entity::STABILITY, &Scalars::new([margin])).ok();
+            }
+            if let Some(contact) = self.contact(q) {
+                match contact {
+                    Some((point, reaction)) => {
+                        s.log(
+                            entity::CONTACT,
+                            &Points2D::new([xy(&point)])
+                                .with_colors([GOAL])
+                                .with_radii([Radius::new_ui_points(5.0)])
+                                .with_draw_order(layer::CHAIN),
+                        )
+                        .ok();
+                        s.log(entity::REACTION, &Scalars::new([reaction])).ok();
+                    }
+                    None => {
+                        s.log(entity::CONTACT, &rerun::Clear::flat()).ok();
+                        s.log(entity::REACTION, &Scalars::new([0.0])).ok();
+                    }
+                }
             }
             // Every state of a valid path has a shape.
             if let Ok(energy) = energy {

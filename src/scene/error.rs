@@ -86,6 +86,16 @@ pub enum Problem {
         "the seeds {seed} and on for {runs} runs pass the largest seed (18446744073709551615); use a smaller --seed or fewer --runs"
     )]
     SeedOverflow { seed: u64, runs: u64 },
+    #[error(
+        "is modelled for round pegs only: put contact = true on a circle obstacle (or remove it)"
+    )]
+    ContactNeedsCircle,
+    #[error(
+        "needs object.model = \"cubic\", not \"{0}\": an object rests on pegs as the cubic (the exact small-deflection optimum), which a support with zero reaction leaves unchanged, so contact is made and released continuously"
+    )]
+    ContactNeedsCubic(&'static str),
+    #[error("cannot be combined with {0}: only a free object (held at one end) rests on pegs")]
+    ContactWith(&'static str),
     #[error("{0}")]
     UnknownModel(#[from] crate::model::UnknownModel),
     #[error("{0}")]

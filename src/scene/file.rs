@@ -88,6 +88,7 @@ struct ObstacleFile {
     circle: Option<CircleFile>,
     rectangle: Option<RectangleFile>,
     polygon: Option<Spanned<Vec<Numbers>>>,
+    contact: Option<Spanned<bool>>,
 }
 
 #[derive(Deserialize)]
@@ -214,13 +215,14 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
         .obstacles
         .iter()
         .enumerate()
-        .map(|(i, o)| obstacle(&src, i, o))
+        .map(|(i, o)| obstacle(&src, i, o, &object))
         .collect::<Result<Vec<_>, _>>()?;
 
     let start = config(&src, &file.query.start, "query.start", &object)?;
     let goal = config(&src, &file.query.goal, "query.goal", &object)?;
 
-    let planner = planner(&src, file.planner.as_ref(), &object)?;
+    let contacts = obstacles.iter().any(|o| o.contact);
+    let planner = planner(&src, file.planner.as_ref(), &object, contacts)?;
 
     // Distances come from coordinates of at most this magnitude; a few dozen roundings
     // of it bound their error.
@@ -508,7 +510,12 @@ fn robot(src: &Source, r: &RobotFile) -> Result<RobotSpec, SceneError> {
     })
 }
 
-fn obstacle(src: &Source, index: usize, o: &Spanned<ObstacleFile>) -> Result<Obstacle, SceneError> {
+fn obstacle(
+    src: &Source,
+    index: usize,
+    o: &Spanned<ObstacleFile>,
+    object: &ObjectSpec,
+) -> Result<Obstacle, SceneError> {
     let key = |k: &str| format!("obstacles[{index}].{k}");
     let f = o.get_ref();
     let count = [
@@ -563,7 +570,31 @@ fn obstacle(src: &Source, index: usize, o: &Spanned<ObstacleFile>) -> Result<Obs
             .map_err(|problem| src.error(p.span(), key("polygon"), problem))?;
         ObstacleKind::Polygon { vertices }
     };
-    Ok(Obstacle { index, kind })
+    let contact = match &f.contact {
+        Some(c) if *c.get_ref() => {
+            let problem = if f.circle.is_none() {
+                Some(Problem::ContactNeedsCircle)
+            } else if object.model != ModelKind::Cubic {
+                Some(Problem::ContactNeedsCubic(object.model.name()))
+            } else if object.robot.is_some() {
+                Some(Problem::ContactWith("a [robot] table"))
+            } else if object.held == Held::Both {
+                Some(Problem::ContactWith("held = \"both\""))
+            } else {
+                None
+            };
+            if let Some(problem) = problem {
+                return Err(src.error(c.span(), key("contact"), problem));
+            }
+            true
+        }
+        _ => false,
+    };
+    Ok(Obstacle {
+        index,
+        kind,
+        contact,
+    })
 }
 
 /// A configuration in the deformation ranges, with theta0 normalised into `[-pi, pi)`.
@@ -614,8 +645,12 @@ fn planner(
     src: &Source,
     p: Option<&PlannerFile>,
     object: &ObjectSpec,
+    contacts: bool,
 ) -> Result<PlannerSettings, SceneError> {
     let mut settings = PlannerSettings::defaults_for(object);
+    if contacts {
+        settings.motion_check = MotionCheck::Discrete;
+    }
     let Some(p) = p else { return Ok(settings) };
     if let Some(a) = &p.algorithm {
         settings.algorithm = a
@@ -656,8 +691,17 @@ fn planner(
                 .map_err(|e: crate::settings::UnknownName| {
                     src.error(m.span(), "planner.motion_check", e.into())
                 })?;
-        if object.robot.is_some() && settings.motion_check != MotionCheck::Discrete {
-            let problem = crate::model::ShapeError::Uncertifiable { model: "robot" };
+        let uncertifiable = if object.robot.is_some() {
+            Some("a robot")
+        } else if contacts {
+            Some(super::RESTING)
+        } else {
+            None
+        };
+        if let Some(model) =
+            uncertifiable.filter(|_| settings.motion_check != MotionCheck::Discrete)
+        {
+            let problem = crate::model::ShapeError::Uncertifiable { model };
             return Err(src.error(m.span(), "planner.motion_check", problem.into()));
         }
     }

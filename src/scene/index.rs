@@ -72,10 +72,12 @@ pub struct ObstacleIndex {
 }
 
 impl ObstacleIndex {
+    /// The index of every obstacle but the contact pegs.
     pub fn new(obstacles: &[Obstacle]) -> ObstacleIndex {
         let mut leaves = Vec::new();
         let mut polygons = Vec::new();
-        for obstacle in obstacles {
+        // Contact pegs are the shape model's (an object resting on one touches it).
+        for obstacle in obstacles.iter().filter(|o| !o.contact) {
             let index = obstacle.index;
             if let ObstacleKind::Circle { center, radius } = obstacle.kind {
                 let r = nalgebra::Vector2::new(radius, radius);

@@ -13,9 +13,12 @@ pub use index::{Leaf, ObstacleIndex};
 pub use obstacle::{Obstacle, ObstacleKind, check_simple_polygon};
 
 use crate::model::ShapeError;
-use crate::model::{ChainModel, HeldModel, ModelKind, ObjectModel};
+use crate::model::{ChainModel, ContactModel, ContactPeg, HeldModel, ModelKind, ObjectModel};
 use crate::settings::{Algorithm, MotionCheck};
 use crate::space::{Config, ConfigSpace, Deformations, Interval, Workspace};
+
+/// How messages name an object that rests on contact pegs.
+const RESTING: &str = "an object resting on pegs";
 
 /// The elastic object.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -215,6 +218,52 @@ impl Scene {
             phi: o.phi,
         };
         ConfigSpace::with_deformations(self.workspace, deformations, o.length)
+    }
+
+    /// The object's shape model: its own ([`ObjectSpec::model`]), resting on the contact
+    /// pegs when the scene has any.
+    ///
+    /// # Errors
+    /// When the model cannot be built (a loaded scene's always can).
+    pub fn model(&self) -> Result<ObjectModel, ShapeError> {
+        let pegs: Vec<ContactPeg> = self
+            .obstacles
+            .iter()
+            .filter(|o| o.contact)
+            .filter_map(|o| match o.kind {
+                ObstacleKind::Circle { center, radius } => Some(ContactPeg {
+                    obstacle: o.index,
+                    center,
+                    reach: radius + self.object.radius,
+                }),
+                _ => None,
+            })
+            .collect();
+        if pegs.is_empty() {
+            return self.object.model();
+        }
+        let o = &self.object;
+        Ok(ObjectModel::Contact(Box::new(ContactModel::new(
+            o.length,
+            o.extensible,
+            o.samples,
+            pegs,
+        )?)))
+    }
+
+    /// Whether motions can be certified: not a robot's, nor an object's resting on pegs
+    /// (neither has a displacement bound).
+    pub fn motions_certifiable(&self) -> bool {
+        self.object.robot.is_none() && !self.obstacles.iter().any(|o| o.contact)
+    }
+
+    /// What [`Scene::motions_certifiable`] refuses, for messages.
+    pub fn uncertifiable_model(&self) -> &'static str {
+        if self.object.robot.is_some() {
+            "a robot"
+        } else {
+            RESTING
+        }
     }
 
     /// Validates a scene from its text; `path` only names it in messages.

@@ -31,6 +31,9 @@ pub struct Obstacle {
     /// Its position in the scene file's `[[obstacles]]` list.
     pub index: usize,
     pub kind: ObstacleKind,
+    /// The object may rest on it (a round peg): a frictionless roller support that only
+    /// pushes. Collision checks leave it to the shape model ([`crate::model::ContactModel`]).
+    pub contact: bool,
 }
 
 impl Obstacle {

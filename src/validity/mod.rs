@@ -101,7 +101,7 @@ impl<'s> ValidityChecker<'s, ObjectModel> {
     /// # Errors
     /// When the scene's object cannot form shapes (a loaded scene always can).
     pub fn new(scene: &'s Scene) -> Result<ValidityChecker<'s, ObjectModel>, ShapeError> {
-        Ok(ValidityChecker::with_model(scene, scene.object.model()?))
+        Ok(ValidityChecker::with_model(scene, scene.model()?))
     }
 }
 

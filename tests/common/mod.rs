@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod command;
+pub mod contact;
 pub mod held;
 
 use beamplan::beam::Shape;

@@ -207,4 +207,30 @@ pub enum ContactError {
         /// End slope.
         slope: f64,
     },
+    /// Peg contact: the peg's circle has no part between the ends of the span.
+    #[error(
+        "the peg at local x = {x} (reach {radius}) has no point between the ends of the span \
+         {span} (a contact must keep 2 % of the span from the clamp and the free end): move \
+         the peg or the object"
+    )]
+    PegOutOfReach {
+        /// The peg centre's local x.
+        x: f64,
+        /// Its radius (with the object's half-thickness).
+        radius: f64,
+        /// The span.
+        span: f64,
+    },
+    /// Peg contact: no point of the peg's circle in `[lo, hi]` has the curve through it
+    /// tangent to the circle.
+    #[error(
+        "no point of the peg with local x in [{lo}, {hi}] has the curve through it tangent \
+         to the peg: the object cannot rest on it with these end conditions"
+    )]
+    NoTangentPoint {
+        /// Smallest contact abscissa tried.
+        lo: f64,
+        /// Largest contact abscissa tried.
+        hi: f64,
+    },
 }

@@ -14,6 +14,9 @@ pub enum SpanFailure {
 /// Model iterations before falling back to Brent's method.
 const MODEL_STEPS: usize = 40;
 const MAX_ITERATIONS: usize = 100;
+/// A residual within this many `tolerance`s is accepted as a root (the arc length's
+/// quadrature rounds at a few eps of the length).
+const ACCEPTED: f64 = 1e3;
 
 /// Solves `arc(L) = length` for the span `L` in `(l_min, start]`.
 ///
@@ -81,6 +84,13 @@ pub fn solve_span<T, E>(
             if guess == l_min && lo.is_none() && r > tolerance {
                 return Ok(Err(SpanFailure::Unreachable));
             }
+            if lo.is_none() && guess < hi.0 && r >= hi.1 && hi.1 <= ACCEPTED * tolerance {
+                // At the arc length's rounding floor (a few eps, above `tolerance` when
+                // the curve is long or steep) the residual no longer falls: `hi` is the
+                // root to within what can be resolved, not a minimum above the length.
+                converged = true;
+                continue;
+            }
             if lo.is_none() && guess < hi.0 && r >= hi.1 {
                 // The residual grew on the way down: arc(L) has a minimum above `guess`.
                 // If even that minimum is above the length there is no root; otherwise
@@ -120,12 +130,12 @@ pub fn solve_span<T, E>(
             (2.0 * f64::EPSILON * length, tolerance),
             MAX_ITERATIONS,
         )?;
-        if searched.2 >= MAX_ITERATIONS && searched.1.abs() > 1e3 * tolerance {
+        if searched.2 >= MAX_ITERATIONS && searched.1.abs() > ACCEPTED * tolerance {
             return Ok(Err(SpanFailure::NoConvergence(searched.1)));
         }
     }
     Ok(match best {
-        Some((span, r, payload)) if r.abs() <= 1e3 * tolerance => Ok((span, payload)),
+        Some((span, r, payload)) if r.abs() <= ACCEPTED * tolerance => Ok((span, payload)),
         Some((_, r, _)) => Err(SpanFailure::NoConvergence(r)),
         None => Err(SpanFailure::NoConvergence(f64::INFINITY)),
     })

@@ -1,0 +1,385 @@
+//! An object that may rest on round pegs (a scene's `contact = true` circles) as on
+//! frictionless roller supports: the first sound version of planning through contact.
+//!
+//! The configuration stays `[x0, y0, theta0, delta, phi]`; which contact is active is a
+//! function of it. The equilibrium is the cubic (the exact small-deflection optimum) when
+//! that curve keeps out of every contact peg, and otherwise the clamped spline through one
+//! support where the curve is tangent to the peg it enters, pushed away from the peg's
+//! centre ([`beamplan_contacts::rest_on_peg`]). With zero reaction the two coincide, so
+//! contact is made and released continuously, exactly where the reaction is zero. A
+//! configuration is then invalid (no shape) when the support would have to pull, the
+//! resting curve still enters a peg, two pegs would be touched at once, or the peg is
+//! entered at an end of the object.
+//!
+//! The shape depends on where the clamp is relative to the pegs, so unlike the other
+//! models this one reads the whole configuration, and it has no motion bound: its motions
+//! are checked at the resolution (measured displacements, halved until consecutive shapes
+//! are that close; a jump between contact states fails the check).
+
+use std::f64::consts::FRAC_PI_2;
+
+use beamplan_contacts::{
+    ContactError, Family, ObstacleSide, Peg, Sampler, Shape as _, SupportedShape, rest_on_peg,
+};
+
+use super::{GraphModel, MotionBound, Sampled, ShapeModel};
+use crate::beam::{BeamModel, Shape, ShapeError};
+use crate::geometry::Point;
+use crate::space::{Config, Interval};
+
+/// Relative depth under which a sample point of a resting curve counts as on its peg's
+/// circle (the tangency is found to ~1e-14).
+const ON_PEG: f64 = 1e-9;
+/// Golden-section steps that refine the free curve's distance to a peg.
+const DISTANCE_STEPS: usize = 48;
+
+/// A round peg the object may rest on, in world coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactPeg {
+    /// Index in the scene's `[[obstacles]]` list.
+    pub obstacle: usize,
+    pub center: Point,
+    /// The peg's radius plus the object's: how far the centre line stays from `center`.
+    pub reach: f64,
+}
+
+/// The contact a configuration rests on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActiveContact {
+    /// Index in the scene's `[[obstacles]]` list.
+    pub obstacle: usize,
+    /// The contact point on the centre line, in the local frame.
+    pub point: Point,
+    /// The force the peg exerts on the object per unit EI, along local +y.
+    pub reaction: f64,
+    /// Where the peg lies.
+    pub side: ObstacleSide,
+}
+
+/// A configuration resting on a peg: the shape, and the contact.
+#[derive(Debug, Clone)]
+pub struct Resting {
+    pub shape: SupportedShape,
+    pub contact: ActiveContact,
+}
+
+/// A configuration's equilibrium.
+enum Equilibrium {
+    /// The cubic, touching no peg.
+    Free(Shape),
+    Resting(Box<Resting>),
+}
+
+/// The cubic beam resting on contact pegs.
+#[derive(Debug, Clone)]
+pub struct ContactModel {
+    length: f64,
+    extensible: bool,
+    /// The free cubic (the program's own tables: the fast path).
+    free: GraphModel,
+    sampler: Sampler,
+    pegs: Vec<ContactPeg>,
+}
+
+fn contact_error(obstacle: usize) -> impl Fn(ContactError) -> ShapeError {
+    move |e| ShapeError::Contact {
+        obstacle,
+        why: e.to_string(),
+    }
+}
+
+fn free_error(e: ContactError) -> ShapeError {
+    ShapeError::ContactShape(e.to_string())
+}
+
+impl ContactModel {
+    /// # Errors
+    /// An unusable length, or fewer than 2 samples.
+    pub fn new(
+        length: f64,
+        extensible: bool,
+        samples: usize,
+        pegs: Vec<ContactPeg>,
+    ) -> Result<ContactModel, ShapeError> {
+        Ok(ContactModel {
+            length,
+            extensible,
+            free: GraphModel::new(BeamModel::Cubic, length, extensible, samples)?,
+            sampler: Sampler::new(samples).map_err(free_error)?,
+            pegs,
+        })
+    }
+
+    pub fn pegs(&self) -> &[ContactPeg] {
+        &self.pegs
+    }
+
+    /// The peg `q` rests on and its shape, or `None` when `q` is free (its shape is then
+    /// the cubic's).
+    ///
+    /// # Errors
+    /// No free shape, or the contact reasons of the module docs.
+    pub fn rest(&self, q: &Config) -> Result<Option<Resting>, ShapeError> {
+        let mut out = Vec::with_capacity(self.sampler.samples());
+        Ok(match self.equilibrium_into(q, &mut out)? {
+            Equilibrium::Free(_) => None,
+            Equilibrium::Resting(rest) => Some(*rest),
+        })
+    }
+
+    /// The equilibrium of `q`, its sample points left in `out` (local frame).
+    fn equilibrium_into(
+        &self,
+        q: &Config,
+        out: &mut Vec<Point>,
+    ) -> Result<Equilibrium, ShapeError> {
+        let free = self.free.beam().shape(q.delta, q.phi)?;
+        self.free.sample_shape(&free, out);
+        let (sin, cos) = q.theta.sin_cos();
+        let local = |p: &ContactPeg| {
+            let (dx, dy) = (p.center.x - q.x, p.center.y - q.y);
+            Point::new(cos * dx + sin * dy, cos * dy - sin * dx)
+        };
+        let curve = |x: f64| free.deflection(x);
+        let bend = free.max_second_derivative();
+        let mut entered = None;
+        for peg in &self.pegs {
+            let center = local(peg);
+            if let Some(x) = entry(out, free.span(), bend, &curve, center, peg.reach) {
+                if let Some((first, _, _)) = entered {
+                    return Err(ShapeError::TwoContacts {
+                        first,
+                        second: peg.obstacle,
+                    });
+                }
+                entered = Some((peg.obstacle, center, (x, peg.reach)));
+            }
+        }
+        let Some((obstacle, center, (x, reach))) = entered else {
+            return Ok(Equilibrium::Free(free));
+        };
+        let span = free.span();
+        if center.x <= 0.0 || center.x >= span {
+            return Err(ShapeError::Contact {
+                obstacle,
+                why: "the object enters it at an end (its centre is not between the clamp and the free end along the object)".into(),
+            });
+        }
+        let side = if free.deflection(center.x) > center.y {
+            ObstacleSide::Below
+        } else {
+            ObstacleSide::Above
+        };
+        let slope = free.derivatives(x)[1];
+        let guess = center.x - side.sign() * reach * slope / slope.hypot(1.0);
+        let peg = Peg {
+            center,
+            radius: reach,
+        };
+        let rest = rest_on_peg(
+            Family::Spline,
+            self.length,
+            self.extensible,
+            peg,
+            side,
+            q.delta,
+            q.phi,
+            (span, guess),
+        )
+        .map_err(contact_error(obstacle))?;
+        if !rest.contact.pushes {
+            return Err(ShapeError::ContactPulls {
+                obstacle,
+                reaction: rest.contact.reaction,
+            });
+        }
+        let shape = rest.shape;
+        shape.sample_into(&self.sampler, out);
+        let least = out
+            .iter()
+            .map(|p| (p - center).norm())
+            .fold(f64::INFINITY, f64::min);
+        if least < reach * (1.0 - ON_PEG) {
+            return Err(ShapeError::ContactPenetrates {
+                obstacle,
+                depth: reach - least,
+            });
+        }
+        let curve = |x: f64| shape.deflection(x);
+        let bend = shape.max_second_derivative();
+        for other in self.pegs.iter().filter(|p| p.obstacle != obstacle) {
+            if entry(out, shape.span(), bend, &curve, local(other), other.reach).is_some() {
+                return Err(ShapeError::TwoContacts {
+                    first: obstacle,
+                    second: other.obstacle,
+                });
+            }
+        }
+        Ok(Equilibrium::Resting(Box::new(Resting {
+            contact: ActiveContact {
+                obstacle,
+                point: rest.contact.position,
+                reaction: rest.contact.reaction,
+                side,
+            },
+            shape,
+        })))
+    }
+}
+
+/// Where the continuous curve `y = curve(x)` on `[0, span]` (sampled uniform in x as
+/// `points`, `max |v''| <= bend`) comes closest to `center`, if it comes closer than
+/// `reach`: the nearest chord, then golden-section search on the true curve around it
+/// (the curve strays at most the chord gap from its chords, so no chord farther than
+/// `reach` plus the gap can hide a closer point).
+fn entry(
+    points: &[Point],
+    span: f64,
+    bend: f64,
+    curve: &impl Fn(f64) -> f64,
+    center: Point,
+    reach: f64,
+) -> Option<f64> {
+    let last = points.len() - 1;
+    let dx = span / last as f64;
+    let gap = dx * dx / 8.0 * bend;
+    let near = reach + gap;
+    let (low, high) = points
+        .iter()
+        .fold((points[0], points[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+    if center.x < low.x - near
+        || center.x > high.x + near
+        || center.y < low.y - near
+        || center.y > high.y + near
+    {
+        return None;
+    }
+    let (nearest, distance) = points
+        .windows(2)
+        .enumerate()
+        .map(|(i, w)| (i, segment_distance(center, w[0], w[1])))
+        .min_by(|a, b| a.1.total_cmp(&b.1))?;
+    if distance - gap >= reach {
+        return None;
+    }
+    let at = |x: f64| (Point::new(x, curve(x)) - center).norm();
+    let mut a = nearest.saturating_sub(1) as f64 * dx;
+    let mut b = (nearest + 2).min(last) as f64 * dx;
+    const G: f64 = 0.618_033_988_749_894_8;
+    let (mut x1, mut x2) = (b - G * (b - a), a + G * (b - a));
+    let (mut f1, mut f2) = (at(x1), at(x2));
+    for _ in 0..DISTANCE_STEPS {
+        if f1 <= f2 {
+            (b, x2, f2) = (x2, x1, f1);
+            x1 = b - G * (b - a);
+            f1 = at(x1);
+        } else {
+            (a, x1, f1) = (x1, x2, f2);
+            x2 = a + G * (b - a);
+            f2 = at(x2);
+        }
+    }
+    let (x, least) = if f1 <= f2 { (x1, f1) } else { (x2, f2) };
+    (least < reach).then_some(x)
+}
+
+/// Distance from `p` to the segment `a b`.
+fn segment_distance(p: Point, a: Point, b: Point) -> f64 {
+    let ab = b - a;
+    let t = ((p - a).dot(&ab) / ab.norm_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
+    (p - (a + ab * t)).norm()
+}
+
+/// `count` points equally spaced in arc length along the polyline `dense`.
+fn resample_by_arc_length(dense: &[Point], count: usize) -> Vec<Point> {
+    let mut along = Vec::with_capacity(dense.len());
+    along.push(0.0);
+    for w in dense.windows(2) {
+        along.push(along[along.len() - 1] + (w[1] - w[0]).norm());
+    }
+    let total = along[along.len() - 1];
+    let mut segment = 0;
+    (0..count)
+        .map(|i| {
+            let s = total * i as f64 / (count - 1) as f64;
+            while segment + 2 < dense.len() && along[segment + 1] < s {
+                segment += 1;
+            }
+            let length = along[segment + 1] - along[segment];
+            let t = if length > 0.0 {
+                ((s - along[segment]) / length).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            dense[segment] + (dense[segment + 1] - dense[segment]) * t
+        })
+        .collect()
+}
+
+impl ShapeModel for ContactModel {
+    fn samples(&self) -> usize {
+        self.sampler.samples()
+    }
+
+    /// Points uniform in x; the chord gap is `dx^2 / 8 max|v''|`.
+    fn sample_into(&self, q: &Config, out: &mut Vec<Point>) -> Result<Sampled, ShapeError> {
+        let (span, bend) = match self.equilibrium_into(q, out)? {
+            Equilibrium::Free(shape) => (shape.span(), shape.max_second_derivative()),
+            Equilibrium::Resting(rest) => (rest.shape.span(), rest.shape.max_second_derivative()),
+        };
+        let dx = span / (self.sampler.samples() - 1) as f64;
+        Ok(Sampled {
+            chord_gap: dx * dx / 8.0 * bend,
+        })
+    }
+
+    /// Points uniform in arc length (resting: resampled from a polyline 8 times as fine).
+    fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {
+        let Some(rest) = self.rest(q)? else {
+            return self.free.curve(q, points);
+        };
+        if points < 2 {
+            return Err(ShapeError::TooFewSamples(points));
+        }
+        let fine = Sampler::new(8 * points).map_err(free_error)?;
+        let mut dense = Vec::new();
+        rest.shape.sample_into(&fine, &mut dense);
+        Ok(resample_by_arc_length(&dense, points))
+    }
+
+    fn energy(&self, q: &Config) -> Result<f64, ShapeError> {
+        match self.rest(q)? {
+            None => self.free.energy(q),
+            Some(rest) => Ok(rest.shape.curvature_energy()),
+        }
+    }
+
+    /// None: a contact point can slide fast along its peg.
+    fn motion_bound(&self, _: &Config, _: &Config) -> MotionBound {
+        MotionBound {
+            reach: f64::INFINITY,
+            travel: f64::INFINITY,
+        }
+    }
+
+    fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError> {
+        for phi in [phi.min, phi.max] {
+            if phi.abs() >= FRAC_PI_2 {
+                return Err(ShapeError::SlopeOutOfRange { phi });
+            }
+        }
+        for delta in [delta.min, delta.max] {
+            if !self.extensible && delta.abs() >= self.length {
+                return Err(ShapeError::DeflectionUnreachable {
+                    delta,
+                    length: self.length,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn certifiable(&self) -> bool {
+        false
+    }
+}

@@ -1,0 +1,151 @@
+//! An independent recheck of a state of an object that may rest on contact pegs.
+
+use beamplan::beam::{Beam, BeamModel};
+use beamplan::model::{ObjectModel, Resting};
+use beamplan::scene::{ObstacleKind, Scene};
+use beamplan::space::Config;
+use beamplan_contacts::Shape;
+use nalgebra::Point2;
+
+/// Points along a curve for the dense checks.
+const DENSE: usize = 4001;
+
+/// `q`'s rest (the model's answer) checked against the conditions it must meet, each
+/// evaluated on the curve: while the independently computed free cubic (the program's
+/// own beam model, not the contacts crate) keeps out of every contact peg the object is
+/// free; otherwise it rests on the one peg it enters with its curve clamped at the
+/// origin, meeting the free-end conditions (and the arc length when inextensible),
+/// passing through the contact point on the peg's circle tangent to it, C2 there with the
+/// shear jumping by the reaction, cubic on each piece, pushed (never pulled) away from the
+/// peg's centre, and no point of 4001 inside any peg.
+pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting>, String> {
+    let ObjectModel::Contact(model) = scene.model().map_err(|e| e.to_string())? else {
+        return Err("not a contact scene".into());
+    };
+    let rest = model.rest(q).map_err(|e| e.to_string())?;
+    let o = &scene.object;
+    let (sin, cos) = q.theta.sin_cos();
+    let pegs: Vec<(usize, Point2<f64>, f64)> = scene
+        .obstacles
+        .iter()
+        .filter(|p| p.contact)
+        .map(|p| {
+            let ObstacleKind::Circle { center, radius } = p.kind else {
+                unreachable!("contact pegs are circles")
+            };
+            let (dx, dy) = (center.x - q.x, center.y - q.y);
+            let local = Point2::new(cos * dx + sin * dy, cos * dy - sin * dx);
+            (p.index, local, radius + o.radius)
+        })
+        .collect();
+    let free = Beam::new(BeamModel::Cubic, o.length, o.extensible)
+        .and_then(|b| b.shape(q.delta, q.phi))
+        .map_err(|e| e.to_string())?;
+    let least = |f: &dyn Fn(f64) -> f64, span: f64, c: Point2<f64>| {
+        (0..DENSE)
+            .map(|i| {
+                let x = span * i as f64 / (DENSE - 1) as f64;
+                (Point2::new(x, f(x)) - c).norm()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let entered: Vec<usize> = pegs
+        .iter()
+        .filter(|(_, c, reach)| least(&|x| free.deflection(x), free.span(), *c) < *reach)
+        .map(|p| p.0)
+        .collect();
+    let Some(resting) = &rest else {
+        // Dense points overestimate the least distance by at most ~1e-7 here.
+        for (i, c, reach) in &pegs {
+            let d = least(&|x| free.deflection(x), free.span(), *c);
+            if d < reach * (1.0 - 1e-6) {
+                return Err(format!(
+                    "free, but the free cubic enters peg {i} ({d} < {reach})"
+                ));
+            }
+        }
+        return Ok(rest);
+    };
+    let contact = resting.contact;
+    if entered.len() > 1 || entered.first().is_some_and(|&e| e != contact.obstacle) {
+        return Err(format!(
+            "rests on {} but the free cubic enters {entered:?}",
+            contact.obstacle
+        ));
+    }
+    let (_, c, reach) = *pegs.iter().find(|p| p.0 == contact.obstacle).unwrap();
+    if least(&|x| free.deflection(x), free.span(), c) > reach * (1.0 + 1e-6) {
+        return Err("rests on a peg the free cubic keeps out of".into());
+    }
+    let shape = &resting.shape;
+    let span = shape.span();
+    let tol = 1e-9 * o.length;
+    let [v0, d0, _, _] = shape.derivatives4(0.0);
+    let [vl, dl, _, _] = shape.derivatives4(span);
+    if v0.abs() > tol || d0.abs() > 1e-9 {
+        return Err(format!("clamp: v(0) = {v0:e}, v'(0) = {d0:e}"));
+    }
+    if (vl - q.delta).abs() > tol || (dl - q.phi.tan()).abs() > 1e-9 {
+        return Err(format!(
+            "free end: v(L) - delta = {:e}, v'(L) - tan phi = {:e}",
+            vl - q.delta,
+            dl - q.phi.tan()
+        ));
+    }
+    if !o.extensible && (shape.arc_length() - o.length).abs() > 1e-9 * o.length {
+        return Err(format!("arc length {}", shape.arc_length()));
+    }
+    let p = contact.point;
+    let left = shape.piece_derivatives(0, p.x).map_err(|e| e.to_string())?;
+    let right = shape.piece_derivatives(1, p.x).map_err(|e| e.to_string())?;
+    if (left[0] - p.y).abs() > tol || (right[0] - p.y).abs() > tol {
+        return Err("the curve misses the contact point".into());
+    }
+    if ((p - c).norm() - reach).abs() > tol {
+        return Err(format!(
+            "contact {} from the peg centre, not {reach}",
+            (p - c).norm()
+        ));
+    }
+    let tangency = left[1] * (p.y - c.y) + (p.x - c.x);
+    if tangency.abs() > 1e-9 || (left[1] - right[1]).abs() > 1e-9 {
+        return Err(format!("not tangent to the peg ({tangency:e})"));
+    }
+    let curvature_scale = left[2].abs().max(1.0 / o.length);
+    if (left[2] - right[2]).abs() > 1e-9 * curvature_scale {
+        return Err(format!(
+            "v'' jumps by {:e} at the contact",
+            right[2] - left[2]
+        ));
+    }
+    let jump = right[3] - left[3];
+    if (jump - contact.reaction).abs() > 1e-7 * contact.reaction.abs().max(1.0) {
+        return Err(format!(
+            "shear jumps by {jump}, reaction {}",
+            contact.reaction
+        ));
+    }
+    for (piece, (a, b)) in [(0, (0.0, p.x)), (1, (p.x, span))] {
+        let (x1, x2) = (a + 0.25 * (b - a), a + 0.75 * (b - a));
+        let t1 = shape.piece_derivatives(piece, x1).unwrap()[3];
+        let t2 = shape.piece_derivatives(piece, x2).unwrap()[3];
+        if (t1 - t2).abs() > 1e-7 * t1.abs().max(1.0) {
+            return Err(format!("piece {piece} is not a cubic (v''' {t1} and {t2})"));
+        }
+    }
+    // The peg pushes the curve away from its centre: up when the centre is below.
+    let below = shape.deflection(c.x) > c.y;
+    if (below && contact.reaction < 0.0) || (!below && contact.reaction > 0.0) {
+        return Err(format!(
+            "the peg pulls (reaction {}, centre below: {below})",
+            contact.reaction
+        ));
+    }
+    for (i, centre, r) in &pegs {
+        let d = least(&|x| shape.deflection(x), span, *centre);
+        if d < r * (1.0 - 1e-9) {
+            return Err(format!("the resting curve enters peg {i} ({d} < {r})"));
+        }
+    }
+    Ok(rest)
+}

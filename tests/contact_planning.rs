@@ -1,0 +1,251 @@
+//! Planning through contact (`contact = true` pegs): the object rests on a peg as on a
+//! frictionless roller where its free curve would enter it. A goal that only exists
+//! resting on the peg, every state of every path rechecked against the contact
+//! conditions, the motion that would pass through a peg refused, continuity where
+//! contact is made, scene keys and their errors, and the path file's contacts.
+
+mod common;
+
+use std::path::Path;
+
+use beamplan::model::{ObjectModel, ShapeModel};
+use beamplan::planning::{PlanRequest, plan_scene};
+use beamplan::scene::Scene;
+use beamplan::settings::Algorithm;
+use beamplan::space::Config;
+use beamplan::validity::{Invalidity, Validity, ValidityChecker};
+use common::command::{beamplan_in, scratch};
+use common::contact::recheck_contact_state;
+use common::scenes::shipped_named;
+
+fn drape() -> Scene {
+    shipped_named("peg-drape")
+}
+
+/// peg-drape's text with `edit` applied.
+fn drape_text(edit: impl Fn(String) -> String) -> String {
+    edit(std::fs::read_to_string("scenes/peg-drape.toml").unwrap())
+}
+
+fn parse(text: &str) -> Result<Scene, String> {
+    Scene::parse(Path::new("edited.toml"), text).map_err(|e| e.to_string())
+}
+
+fn pose(x: f64, y: f64) -> Config {
+    Config::from_array([x, y, 0.0, 0.0, 0.0])
+}
+
+#[test]
+fn the_draped_goal_exists_only_resting_on_the_peg() {
+    let scene = drape();
+    let rest = recheck_contact_state(&scene, &scene.goal).unwrap();
+    let contact = rest.expect("the goal rests on the peg").contact;
+    assert_eq!(contact.obstacle, 2);
+    assert!(
+        contact.reaction > 0.0,
+        "the peg below pushes up: {}",
+        contact.reaction
+    );
+    assert!(
+        ValidityChecker::new(&scene)
+            .unwrap()
+            .check_state(&scene.goal)
+            .is_ok()
+    );
+    // The same scene with the peg an ordinary obstacle: the goal's free cable cuts into it.
+    let rigid = parse(&drape_text(|t| t.replace("\ncontact = true", "\n"))).unwrap();
+    let why = ValidityChecker::new(&rigid)
+        .unwrap()
+        .check_state(&rigid.goal)
+        .unwrap_err();
+    assert!(
+        matches!(why, Invalidity::Collision { obstacle: 2, .. }),
+        "{why}"
+    );
+}
+
+#[test]
+fn rrt_connect_drapes_the_cable_on_nine_of_ten_seeds_through_valid_contact_states() {
+    let scene = drape();
+    let mut solved = 0;
+    for seed in 0..10 {
+        let request = PlanRequest {
+            seed,
+            first_solution: true,
+            ..PlanRequest::for_scene(&scene)
+        };
+        let planned = plan_scene(&scene, &request, None).unwrap();
+        if !planned.solved() {
+            continue;
+        }
+        solved += 1;
+        let dense = beamplan::placement::densify(&scene.space(), &planned.path, 0.002);
+        let mut resting = 0;
+        for q in &dense {
+            let rest = recheck_contact_state(&scene, q)
+                .unwrap_or_else(|e| panic!("seed {seed} at {q:?}: {e}"));
+            resting += usize::from(rest.is_some());
+        }
+        assert!(resting > 0, "seed {seed}: no state rests on the peg");
+        beamplan::validity::recheck_path(&scene, &planned.path, scene.planner.resolution / 10.0)
+            .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+    }
+    assert!(solved >= 9, "{solved} of 10 seeds");
+}
+
+#[test]
+fn every_planner_drapes_the_cable() {
+    let scene = drape();
+    for algorithm in Algorithm::ALL {
+        let request = PlanRequest {
+            algorithm,
+            first_solution: true,
+            ..PlanRequest::for_scene(&scene)
+        };
+        let planned = plan_scene(&scene, &request, None).unwrap();
+        assert!(planned.solved(), "{}", algorithm.name());
+        let last = planned.path.last().unwrap();
+        assert!(recheck_contact_state(&scene, last).unwrap().is_some());
+    }
+}
+
+#[test]
+fn a_motion_through_the_peg_is_refused() {
+    // A level cable above the peg's centre rests on it (pushed up), one below it hangs
+    // under it (pushed down): both valid, but no continuous motion joins them.
+    let scene = drape();
+    let (above, below) = (pose(1.7, 1.0), pose(1.7, 0.86));
+    let mut checker = ValidityChecker::new(&scene).unwrap();
+    for q in [above, below] {
+        checker.check_state(&q).unwrap();
+    }
+    let sides = [above, below].map(|q| recheck_contact_state(&scene, &q).unwrap().unwrap().contact);
+    assert!(
+        sides[0].reaction > 0.0 && sides[1].reaction < 0.0,
+        "{sides:?}"
+    );
+    assert!(!checker.check_motion(&above, &below));
+    assert!(!checker.check_motion(&below, &above));
+}
+
+#[test]
+fn contact_is_made_and_released_continuously() {
+    // Lowered onto the peg from above: free, touching at zero reaction, then resting.
+    let scene = drape();
+    let (high, low) = (pose(1.7, 1.1), pose(1.7, 1.0));
+    let mut checker = ValidityChecker::new(&scene).unwrap();
+    assert!(checker.check_motion(&high, &low) && checker.check_motion(&low, &high));
+    let ObjectModel::Contact(model) = scene.model().unwrap() else {
+        panic!("a contact scene")
+    };
+    let steps = 2000;
+    let mut previous: Option<Vec<beamplan::geometry::Point>> = None;
+    let mut reactions = Vec::new();
+    for k in 0..=steps {
+        let q = pose(1.7, 1.1 - 0.1 * k as f64 / steps as f64);
+        let mut local = Vec::new();
+        model.sample_into(&q, &mut local).unwrap();
+        let world: Vec<_> = local
+            .iter()
+            .map(|p| p + nalgebra::Vector2::new(q.x, q.y))
+            .collect();
+        if let Some(before) = &previous {
+            let moved = world
+                .iter()
+                .zip(before)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0, f64::max);
+            // The clamp moves 5e-5 a step; no point more than a few times that.
+            assert!(moved < 5e-4, "step {k}: a jump of {moved}");
+        }
+        previous = Some(world);
+        reactions.push(model.rest(&q).unwrap().map_or(0.0, |r| r.contact.reaction));
+    }
+    let first = reactions
+        .iter()
+        .position(|&r| r != 0.0)
+        .expect("contact is made");
+    assert!(
+        first > 0 && reactions[first] < 1e-2 * reactions[steps],
+        "{}",
+        reactions[first]
+    );
+    assert!(
+        reactions[first..].windows(2).all(|w| w[1] > w[0]),
+        "the reaction grows as it is lowered"
+    );
+}
+
+#[test]
+fn contact_keys_are_checked() {
+    let cases = [
+        (
+            drape_text(|t| {
+                t.replace("\ncontact = true", "\ncontact = true\n[[obstacles]]\nrectangle = { center = [2.9, 1.8], half_extents = [0.05, 0.05] }\ncontact = true")
+            }),
+            "obstacles[3].contact` is modelled for round pegs only",
+        ),
+        (
+            drape_text(|t| t.replace("model = \"cubic\"", "model = \"koh-liu\"")),
+            "needs object.model = \"cubic\", not \"koh-liu\"",
+        ),
+        (
+            drape_text(|t| {
+                t.replace(
+                    "resolution = 0.01",
+                    "resolution = 0.01\nmotion_check = \"lazy\"",
+                )
+            }),
+            "motions of an object resting on pegs cannot be certified",
+        ),
+        (
+            drape_text(|t| t + "[robot]\nmodules = 8\n"),
+            "cannot be combined with a [robot] table",
+        ),
+    ];
+    for (text, expected) in cases {
+        let err = parse(&text).unwrap_err();
+        assert!(err.contains(expected), "{err}");
+    }
+    // `contact = false` is an ordinary obstacle.
+    let rigid = parse(&drape_text(|t| {
+        t.replace("\ncontact = true", "\ncontact = false")
+    }))
+    .unwrap();
+    assert!(!matches!(rigid.model().unwrap(), ObjectModel::Contact(_)));
+}
+
+#[test]
+fn plan_writes_each_waypoints_contact_and_refuses_certification() {
+    let dir = scratch("contact_planning_cli");
+    let scene = std::fs::canonicalize("scenes/peg-drape.toml").unwrap();
+    let scene = scene.to_str().unwrap();
+    let (code, err) = beamplan_in(&dir, &["plan", scene, "--json", "path.json"]);
+    assert_eq!(code, 0, "{err}");
+    let path: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("path.json")).unwrap()).unwrap();
+    let contacts = path["contacts"].as_array().unwrap();
+    assert_eq!(contacts.len(), path["waypoints"].as_array().unwrap().len());
+    assert!(contacts[0].is_null(), "the start is free");
+    let last = contacts.last().unwrap();
+    assert_eq!(last["obstacle"], 2);
+    assert!(last["reaction"].as_f64().unwrap() > 0.0);
+    assert!((last["point"][0].as_f64().unwrap() - 2.2).abs() < 0.01);
+    assert_eq!(path["motion_check"], "discrete");
+    let (code, err) = beamplan_in(&dir, &["plan", scene, "--motion-check", "certified"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("an object resting on pegs is checked discretely only"),
+        "{err}"
+    );
+    // Scenes without contact pegs write no contacts.
+    let wall = std::fs::canonicalize("scenes/wall-gap.toml").unwrap();
+    let (code, err) = beamplan_in(
+        &dir,
+        &["plan", wall.to_str().unwrap(), "--json", "wall.json"],
+    );
+    assert_eq!(code, 0, "{err}");
+    let wall: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("wall.json")).unwrap()).unwrap();
+    assert!(wall.get("contacts").is_none());
+}
