@@ -20,6 +20,14 @@ pub fn place(local: &Point, x: f64, y: f64, (sin, cos): (f64, f64)) -> Point {
     )
 }
 
+/// The inverse of [`place`]: the local coordinates of `world` in the frame at `(x, y)`
+/// turned by the angle whose `(sin, cos)` is given.
+#[inline]
+pub fn unplace(world: &Point, x: f64, y: f64, (sin, cos): (f64, f64)) -> Point {
+    let (dx, dy) = (world.x - x, world.y - y);
+    Point::new(cos * dx + sin * dy, cos * dy - sin * dx)
+}
+
 /// The z component of the cross product of two plane vectors.
 #[inline]
 pub fn cross(a: nalgebra::Vector2<f64>, b: nalgebra::Vector2<f64>) -> f64 {

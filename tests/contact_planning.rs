@@ -249,3 +249,81 @@ fn plan_writes_each_waypoints_contact_and_refuses_certification() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("wall.json")).unwrap()).unwrap();
     assert!(wall.get("contacts").is_none());
 }
+
+/// A scene whose only obstacle is a contact peg of `radius` at `center` (object radius 0),
+/// the clamp's frame at the origin for the probes below.
+fn peg_scene(center: [f64; 2], radius: f64) -> Scene {
+    let text = format!(
+        "name = \"peg\"\n[workspace]\nbounds = [[-2.0, -2.0], [3.0, 2.0]]\n[object]\nlength = 1.0\nmodel = \"cubic\"\ndelta = [-0.6, 0.6]\nphi = [-1.0, 1.0]\n[[obstacles]]\ncircle = {{ center = [{}, {}], radius = {radius} }}\ncontact = true\n[query]\nstart = [-1.5, 1.5, 0.0, 0.0, 0.0]\ngoal = [-1.5, -1.5, 0.0, 0.0, 0.0]\n",
+        center[0], center[1]
+    );
+    parse(&text).unwrap()
+}
+
+/// Pins two fixed bugs found in review: the free cubic's distance to a peg was refined
+/// around its nearest chord only, so a curve running nearly parallel to the peg entered it
+/// 3.1e-5 deep elsewhere and counted as free; and a resting curve's own peg was checked
+/// at the samples only, so one that re-entered it 5e-6 deep between samples counted as
+/// resting. Around both cases, every state with a shape passes the dense recheck.
+#[test]
+fn a_curve_grazing_a_peg_between_samples_is_never_free_or_resting_inside_it() {
+    let cases = [
+        ([0.8311, -0.1467], 0.32367, (-0.4694, 0.1357)),
+        ([0.1589, 0.0613], 0.12208, (0.4612, -0.0032)),
+    ];
+    for (center, radius, (delta, phi)) in cases {
+        let scene = peg_scene(center, radius);
+        let mut checked = 0;
+        for i in 0..400 {
+            let (dd, dp) = ((i % 20) as f64 - 10.0, (i / 20) as f64 - 10.0);
+            let q = Config::from_array([0.0, 0.0, 0.0, delta + 2e-4 * dd, phi + 2e-4 * dp]);
+            // A state the model refuses is fine; one it accepts must pass the recheck.
+            if ValidityChecker::new(&scene)
+                .unwrap()
+                .check_state(&q)
+                .is_ok()
+            {
+                recheck_contact_state(&scene, &q)
+                    .unwrap_or_else(|e| panic!("{center:?} {q:?}: {e}"));
+                checked += 1;
+            }
+        }
+        assert!(checked > 0, "{center:?}: no state with a shape");
+    }
+}
+
+/// Random pegs pressed into random free cubics (30 pegs, 100 end conditions each): every
+/// state the model accepts, free or resting, passes the dense recheck.
+#[test]
+fn every_accepted_state_near_a_random_peg_passes_the_recheck() {
+    let mut state = 0x5eed_u64;
+    let mut unit = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut free, mut resting) = (0, 0);
+    for _ in 0..30 {
+        let center = [0.2 + 0.7 * unit(), 0.4 * unit() - 0.2];
+        let scene = peg_scene(center, 0.03 + 0.3 * unit());
+        let mut checker = ValidityChecker::new(&scene).unwrap();
+        for _ in 0..100 {
+            let q = Config::from_array([0.0, 0.0, 0.0, 1.2 * unit() - 0.6, 2.0 * unit() - 1.0]);
+            if checker.check_state(&q).is_ok() {
+                let rest = recheck_contact_state(&scene, &q)
+                    .unwrap_or_else(|e| panic!("{center:?} {q:?}: {e}"));
+                if rest.is_some() {
+                    resting += 1
+                } else {
+                    free += 1
+                }
+            }
+        }
+    }
+    eprintln!("{free} free, {resting} resting states rechecked");
+    assert!(
+        free > 100 && resting > 100,
+        "{free} free, {resting} resting"
+    );
+}

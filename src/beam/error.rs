@@ -80,7 +80,8 @@ pub enum ShapeError {
          it): use motion_check = \"discrete\" (or --motion-check discrete)"
     )]
     Uncertifiable { model: &'static str },
-    #[error("the cubic of an object that may rest on pegs: {0}")]
+    /// The contact model's sampler (a sample count it cannot take).
+    #[error("the shape of an object that may rest on pegs: {0}")]
     ContactShape(String),
     #[error("the object cannot rest on contact obstacle {obstacle}: {why}")]
     Contact { obstacle: usize, why: String },

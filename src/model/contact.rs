@@ -24,14 +24,15 @@ use beamplan_contacts::{
 
 use super::{GraphModel, MotionBound, Sampled, ShapeModel};
 use crate::beam::{BeamModel, Shape, ShapeError};
-use crate::geometry::Point;
+use crate::geometry::{Point, unplace};
 use crate::space::{Config, Interval};
 
 /// Relative depth under which a sample point of a resting curve counts as on its peg's
 /// circle (the tangency is found to ~1e-14).
 const ON_PEG: f64 = 1e-9;
-/// Golden-section steps that refine the free curve's distance to a peg.
-const DISTANCE_STEPS: usize = 48;
+/// Golden-section steps that refine a curve's distance to a peg along one chord (the
+/// interval shrinks to 0.618^40 ~ 5e-9 of the chord, the distance's error to its square).
+const DISTANCE_STEPS: usize = 40;
 
 /// A round peg the object may rest on, in world coordinates.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,10 +51,9 @@ pub struct ActiveContact {
     pub obstacle: usize,
     /// The contact point on the centre line, in the local frame.
     pub point: Point,
-    /// The force the peg exerts on the object per unit EI, along local +y.
+    /// The force the peg exerts on the object per unit EI, along local +y (its sign
+    /// says where the peg lies: positive below the object).
     pub reaction: f64,
-    /// Where the peg lies.
-    pub side: ObstacleSide,
 }
 
 /// A configuration resting on a peg: the shape, and the contact.
@@ -88,7 +88,7 @@ fn contact_error(obstacle: usize) -> impl Fn(ContactError) -> ShapeError {
     }
 }
 
-fn free_error(e: ContactError) -> ShapeError {
+fn sampler_error(e: ContactError) -> ShapeError {
     ShapeError::ContactShape(e.to_string())
 }
 
@@ -105,13 +105,9 @@ impl ContactModel {
             length,
             extensible,
             free: GraphModel::new(BeamModel::Cubic, length, extensible, samples)?,
-            sampler: Sampler::new(samples).map_err(free_error)?,
+            sampler: Sampler::new(samples).map_err(sampler_error)?,
             pegs,
         })
-    }
-
-    pub fn pegs(&self) -> &[ContactPeg] {
-        &self.pegs
     }
 
     /// The peg `q` rests on and its shape, or `None` when `q` is free (its shape is then
@@ -135,17 +131,15 @@ impl ContactModel {
     ) -> Result<Equilibrium, ShapeError> {
         let free = self.free.beam().shape(q.delta, q.phi)?;
         self.free.sample_shape(&free, out);
-        let (sin, cos) = q.theta.sin_cos();
-        let local = |p: &ContactPeg| {
-            let (dx, dy) = (p.center.x - q.x, p.center.y - q.y);
-            Point::new(cos * dx + sin * dy, cos * dy - sin * dx)
-        };
+        let frame = q.theta.sin_cos();
+        let local = |p: &ContactPeg| unplace(&p.center, q.x, q.y, frame);
         let curve = |x: f64| free.deflection(x);
         let bend = free.max_second_derivative();
         let mut entered = None;
         for peg in &self.pegs {
             let center = local(peg);
-            if let Some(x) = entry(out, free.span(), bend, &curve, center, peg.reach) {
+            let (x, least) = closest(out, free.span(), bend, &curve, center, peg.reach);
+            if least < peg.reach {
                 if let Some((first, _, _)) = entered {
                     return Err(ShapeError::TwoContacts {
                         first,
@@ -195,20 +189,19 @@ impl ContactModel {
         }
         let shape = rest.shape;
         shape.sample_into(&self.sampler, out);
-        let least = out
-            .iter()
-            .map(|p| (p - center).norm())
-            .fold(f64::INFINITY, f64::min);
-        if least < reach * (1.0 - ON_PEG) {
+        let curve = |x: f64| shape.deflection(x);
+        let bend = shape.max_second_derivative();
+        let inside = reach * (1.0 - ON_PEG);
+        let (_, least) = closest(out, shape.span(), bend, &curve, center, inside);
+        if least < inside {
             return Err(ShapeError::ContactPenetrates {
                 obstacle,
                 depth: reach - least,
             });
         }
-        let curve = |x: f64| shape.deflection(x);
-        let bend = shape.max_second_derivative();
         for other in self.pegs.iter().filter(|p| p.obstacle != obstacle) {
-            if entry(out, shape.span(), bend, &curve, local(other), other.reach).is_some() {
+            let (_, least) = closest(out, shape.span(), bend, &curve, local(other), other.reach);
+            if least < other.reach {
                 return Err(ShapeError::TwoContacts {
                     first: obstacle,
                     second: other.obstacle,
@@ -220,7 +213,6 @@ impl ContactModel {
                 obstacle,
                 point: rest.contact.position,
                 reaction: rest.contact.reaction,
-                side,
             },
             shape,
         })))
@@ -228,22 +220,22 @@ impl ContactModel {
 }
 
 /// Where the continuous curve `y = curve(x)` on `[0, span]` (sampled uniform in x as
-/// `points`, `max |v''| <= bend`) comes closest to `center`, if it comes closer than
-/// `reach`: the nearest chord, then golden-section search on the true curve around it
-/// (the curve strays at most the chord gap from its chords, so no chord farther than
-/// `reach` plus the gap can hide a closer point).
-fn entry(
+/// `points`, `max |v''| <= bend`) comes closest to `center`, and how close, as far as it
+/// matters for `within`: every chord that could hide a point closer than `within` (the
+/// curve strays at most the chord gap from its chords) is refined by golden-section
+/// search on the true curve, its ends included; `(NaN, INFINITY)` when none could.
+fn closest(
     points: &[Point],
     span: f64,
     bend: f64,
     curve: &impl Fn(f64) -> f64,
     center: Point,
-    reach: f64,
-) -> Option<f64> {
+    within: f64,
+) -> (f64, f64) {
     let last = points.len() - 1;
     let dx = span / last as f64;
-    let gap = dx * dx / 8.0 * bend;
-    let near = reach + gap;
+    let near = within + chord_gap(dx, bend);
+    let far = (f64::NAN, f64::INFINITY);
     let (low, high) = points
         .iter()
         .fold((points[0], points[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
@@ -252,35 +244,52 @@ fn entry(
         || center.y < low.y - near
         || center.y > high.y + near
     {
-        return None;
-    }
-    let (nearest, distance) = points
-        .windows(2)
-        .enumerate()
-        .map(|(i, w)| (i, segment_distance(center, w[0], w[1])))
-        .min_by(|a, b| a.1.total_cmp(&b.1))?;
-    if distance - gap >= reach {
-        return None;
+        return far;
     }
     let at = |x: f64| (Point::new(x, curve(x)) - center).norm();
-    let mut a = nearest.saturating_sub(1) as f64 * dx;
-    let mut b = (nearest + 2).min(last) as f64 * dx;
+    points
+        .windows(2)
+        .enumerate()
+        .filter(|(_, w)| segment_distance(center, w[0], w[1]) < near)
+        .map(|(i, _)| golden_minimum(&at, i as f64 * dx, ((i + 1) as f64 * dx).min(span)))
+        .fold(far, |best, candidate| {
+            if candidate.1 < best.1 {
+                candidate
+            } else {
+                best
+            }
+        })
+}
+
+/// The least of `f` on `[a, b]`: golden-section search, the ends compared too (the
+/// distance to a point is unimodal along one chord's stretch of a gently curved graph,
+/// but its least may sit at an end).
+fn golden_minimum(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
     const G: f64 = 0.618_033_988_749_894_8;
+    let ends = [(a, f(a)), (b, f(b))];
     let (mut x1, mut x2) = (b - G * (b - a), a + G * (b - a));
-    let (mut f1, mut f2) = (at(x1), at(x2));
+    let (mut f1, mut f2) = (f(x1), f(x2));
     for _ in 0..DISTANCE_STEPS {
         if f1 <= f2 {
             (b, x2, f2) = (x2, x1, f1);
             x1 = b - G * (b - a);
-            f1 = at(x1);
+            f1 = f(x1);
         } else {
             (a, x1, f1) = (x1, x2, f2);
             x2 = a + G * (b - a);
-            f2 = at(x2);
+            f2 = f(x2);
         }
     }
-    let (x, least) = if f1 <= f2 { (x1, f1) } else { (x2, f2) };
-    (least < reach).then_some(x)
+    [(x1, f1), (x2, f2), ends[0], ends[1]]
+        .into_iter()
+        .fold((f64::NAN, f64::INFINITY), |best, c| {
+            if c.1 < best.1 { c } else { best }
+        })
+}
+
+/// How far the curve strays from a chord `dx` long where `|v''| <= bend`.
+fn chord_gap(dx: f64, bend: f64) -> f64 {
+    dx * dx / 8.0 * bend
 }
 
 /// Distance from `p` to the segment `a b`.
@@ -329,7 +338,7 @@ impl ShapeModel for ContactModel {
         };
         let dx = span / (self.sampler.samples() - 1) as f64;
         Ok(Sampled {
-            chord_gap: dx * dx / 8.0 * bend,
+            chord_gap: chord_gap(dx, bend),
         })
     }
 
@@ -341,7 +350,7 @@ impl ShapeModel for ContactModel {
         if points < 2 {
             return Err(ShapeError::TooFewSamples(points));
         }
-        let fine = Sampler::new(8 * points).map_err(free_error)?;
+        let fine = Sampler::new(8 * points).map_err(sampler_error)?;
         let mut dense = Vec::new();
         rest.shape.sample_into(&fine, &mut dense);
         Ok(resample_by_arc_length(&dense, points))

@@ -155,7 +155,7 @@ impl ObjectModel {
             ObjectModel::Held(m) => ModelCurve::Elastica(Box::new(ElasticaCurve::new(m.solve(q)?))),
             ObjectModel::Chain(m) => m.curve_model().fitting_curve(q)?,
             ObjectModel::Contact(_) => {
-                return Err(ShapeError::ContactShape(
+                return Err(ShapeError::Chain(
                     "a robot is not fitted onto an object resting on pegs".into(),
                 ));
             }

@@ -257,7 +257,8 @@ impl Scene {
         self.object.robot.is_none() && !self.obstacles.iter().any(|o| o.contact)
     }
 
-    /// What [`Scene::motions_certifiable`] refuses, for messages.
+    /// How messages name the object whose motions [`Scene::motions_certifiable`] refuses
+    /// (meaningful only when it refuses).
     pub fn uncertifiable_model(&self) -> &'static str {
         if self.object.robot.is_some() {
             "a robot"

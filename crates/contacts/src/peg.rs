@@ -27,9 +27,14 @@ use crate::sampler::Shape;
 use crate::supports::{Family, SupportedBeam, SupportedShape};
 use crate::validate::{finite, positive_in_scale};
 
-/// Evaluations of `g` the search for a bracket makes at most (from `R / 16`, doubling,
-/// the circle is crossed in 6; the rest halve steps toward points with no solution).
+/// Evaluations of `g` the search for a bracket makes beyond its first (from `R / 16`,
+/// doubling, the circle is crossed in 6; the rest halve steps toward points with no
+/// solution).
 const MAX_BRACKET_EVALUATIONS: usize = 24;
+
+/// Largest `|g| / R` accepted at the root (Brent stops at 1e-15, or at a bracket of
+/// 1e-14 R where `g` changes by about that much).
+const MAX_TANGENCY_RESIDUAL: f64 = 1e-9;
 
 /// Contact points closer than this fraction of the span to an end are refused: a roller
 /// at the clamp or at the free end is not a contact of this model.
@@ -117,7 +122,12 @@ pub fn rest_on_peg(
         Ok((shape.derivatives(p.x)[1] * (p.y - c.y) + (p.x - c.x)) / r)
     };
     let ends = bracket(&g, guess.clamp(lo, hi), (lo, hi), r)?;
-    let (x, _, _) = brent(g, ends.0, ends.1, (1e-14 * r, 1e-15), 200)?;
+    let (x, residual, _) = brent(g, ends.0, ends.1, (1e-14 * r, 1e-15), 200)?;
+    // A sign change without a zero (the support system jumping between solutions) is not
+    // a tangent point.
+    if residual.abs() > MAX_TANGENCY_RESIDUAL {
+        return Err(ContactError::NoTangentPoint { lo, hi });
+    }
     let (_, shape) = solve(x)?;
     let report = shape.contacts(&[side])?;
     Ok(PegShape {

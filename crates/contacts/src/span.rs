@@ -81,7 +81,7 @@ pub fn solve_span<T, E>(
             continue;
         };
         if r >= 0.0 {
-            if guess == l_min && lo.is_none() && r > tolerance {
+            if guess == l_min && lo.is_none() && r > ACCEPTED * tolerance {
                 return Ok(Err(SpanFailure::Unreachable));
             }
             if lo.is_none() && guess < hi.0 && r >= hi.1 && hi.1 <= ACCEPTED * tolerance {
