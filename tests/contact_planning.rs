@@ -181,9 +181,15 @@ fn contact_keys_are_checked() {
     let cases = [
         (
             drape_text(|t| {
-                t.replace("\ncontact = true", "\ncontact = true\n[[obstacles]]\nrectangle = { center = [2.9, 1.8], half_extents = [0.05, 0.05] }\ncontact = true")
+                t.replace("\ncontact = true", "\ncontact = true\n[[obstacles]]\npolygon = [[2.8, 1.7], [2.9, 1.7], [2.9, 1.8]]\ncontact = true")
             }),
-            "obstacles[3].contact` is modelled for round pegs only",
+            "obstacles[3].contact` is modelled for circles (round pegs) and rectangles (blocks) only",
+        ),
+        (
+            drape_text(|t| {
+                t.replace("radius = 0.01\n", "").replace("\ncontact = true", "\ncontact = true\n[[obstacles]]\nrectangle = { center = [2.9, 1.8], half_extents = [0.05, 0.05] }\ncontact = true")
+            }),
+            "obstacles[3].contact` on a rectangle needs object.radius > 0",
         ),
         (
             drape_text(|t| t.replace("model = \"cubic\"", "model = \"koh-liu\"")),
@@ -260,6 +266,15 @@ fn peg_scene(center: [f64; 2], radius: f64) -> Scene {
     parse(&text).unwrap()
 }
 
+/// A scene whose only obstacle is a contact block (object radius 0.01).
+fn block_scene(center: [f64; 2], half: [f64; 2], angle: f64) -> Scene {
+    let text = format!(
+        "name = \"block\"\n[workspace]\nbounds = [[-2.0, -2.0], [3.0, 2.0]]\n[object]\nlength = 1.0\nradius = 0.01\nmodel = \"cubic\"\ndelta = [-0.6, 0.6]\nphi = [-1.0, 1.0]\n[[obstacles]]\nrectangle = {{ center = [{}, {}], half_extents = [{}, {}], angle = {angle} }}\ncontact = true\n[query]\nstart = [-1.5, 1.5, 0.0, 0.0, 0.0]\ngoal = [-1.5, -1.5, 0.0, 0.0, 0.0]\n",
+        center[0], center[1], half[0], half[1]
+    );
+    parse(&text).unwrap()
+}
+
 /// Pins two fixed bugs found in review: the free cubic's distance to a peg was refined
 /// around its nearest chord only, so a curve running nearly parallel to the peg entered it
 /// 3.1e-5 deep elsewhere and counted as free; and a resting curve's own peg was checked
@@ -292,8 +307,9 @@ fn a_curve_grazing_a_peg_between_samples_is_never_free_or_resting_inside_it() {
     }
 }
 
-/// Random pegs pressed into random free cubics (30 pegs, 100 end conditions each): every
-/// state the model accepts, free or resting, passes the dense recheck.
+/// Random round pegs and rotated blocks pressed into random free cubics (20 of each, 100
+/// end conditions each): every state the model accepts, free or resting, passes the
+/// dense recheck.
 #[test]
 fn every_accepted_state_near_a_random_peg_passes_the_recheck() {
     let mut state = 0x5eed_u64;
@@ -304,9 +320,17 @@ fn every_accepted_state_near_a_random_peg_passes_the_recheck() {
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
     let (mut free, mut resting) = (0, 0);
-    for _ in 0..30 {
+    for i in 0..40 {
         let center = [0.2 + 0.7 * unit(), 0.4 * unit() - 0.2];
-        let scene = peg_scene(center, 0.03 + 0.3 * unit());
+        let scene = if i % 2 == 0 {
+            peg_scene(center, 0.03 + 0.3 * unit())
+        } else {
+            let (half, angle) = (
+                [0.02 + 0.2 * unit(), 0.02 + 0.2 * unit()],
+                2.0 * unit() - 1.0,
+            );
+            block_scene(center, half, angle)
+        };
         let mut checker = ValidityChecker::new(&scene).unwrap();
         for _ in 0..100 {
             let q = Config::from_array([0.0, 0.0, 0.0, 1.2 * unit() - 0.6, 2.0 * unit() - 1.0]);
@@ -325,5 +349,36 @@ fn every_accepted_state_near_a_random_peg_passes_the_recheck() {
     assert!(
         free > 100 && resting > 100,
         "{free} free, {resting} resting"
+    );
+}
+
+#[test]
+fn the_block_rest_goal_lies_on_the_blocks_top_face_only_through_contact() {
+    let scene = shipped_named("block-rest");
+    let rest = recheck_contact_state(&scene, &scene.goal)
+        .unwrap()
+        .expect("the goal rests on the block");
+    assert_eq!(rest.contact.obstacle, 1);
+    assert!(rest.contact.reaction > 0.0, "{}", rest.contact.reaction);
+    // On the flat top (y = 0.912, plus the object's radius), between the rounded corners.
+    let p = beamplan::geometry::place(
+        &rest.contact.point,
+        scene.goal.x,
+        scene.goal.y,
+        scene.goal.theta.sin_cos(),
+    );
+    assert!(
+        (p.y - 0.922).abs() < 1e-9 && (p.x - 2.05).abs() < 0.25,
+        "{p:?}"
+    );
+    let text = std::fs::read_to_string("scenes/block-rest.toml").unwrap();
+    let rigid = parse(&text.replace("\ncontact = true", "\n")).unwrap();
+    let why = ValidityChecker::new(&rigid)
+        .unwrap()
+        .check_state(&rigid.goal)
+        .unwrap_err();
+    assert!(
+        matches!(why, Invalidity::Collision { obstacle: 1, .. }),
+        "{why}"
     );
 }

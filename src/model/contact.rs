@@ -1,10 +1,12 @@
-//! An object that may rest on round pegs (a scene's `contact = true` circles) as on
-//! frictionless roller supports: the first sound version of planning through contact.
+//! An object that may rest on contact obstacles (a scene's `contact = true` circles and
+//! rectangles, "pegs") as on frictionless roller supports: the first sound version of
+//! planning through contact.
 //!
 //! The configuration stays `[x0, y0, theta0, delta, phi]`; which contact is active is a
 //! function of it. The equilibrium is the cubic (the exact small-deflection optimum) when
 //! that curve keeps out of every contact peg, and otherwise the clamped spline through one
-//! support where the curve is tangent to the peg it enters, pushed away from the peg's
+//! support where the curve is tangent to the outline of the peg it enters (a circle, or a
+//! rectangle with corners rounded by the object's radius), pushed away from the peg's
 //! centre ([`beamplan_contacts::rest_on_peg`]). With zero reaction the two coincide, so
 //! contact is made and released continuously, exactly where the reaction is zero. A
 //! configuration is then invalid (no shape) when the support would have to pull, the
@@ -27,21 +29,39 @@ use crate::beam::{BeamModel, Shape, ShapeError};
 use crate::geometry::{Point, unplace};
 use crate::space::{Config, Interval};
 
-/// Relative depth under which a sample point of a resting curve counts as on its peg's
-/// circle (the tangency is found to ~1e-14).
+/// Relative depth under which a point of a resting curve counts as on its peg's outline
+/// (the tangency is found to ~1e-14).
 const ON_PEG: f64 = 1e-9;
 /// Golden-section steps that refine a curve's distance to a peg along one chord (the
 /// interval shrinks to 0.618^40 ~ 5e-9 of the chord, the distance's error to its square).
 const DISTANCE_STEPS: usize = 40;
 
-/// A round peg the object may rest on, in world coordinates.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A peg the object may rest on, in world coordinates: a core (a circle's centre, a
+/// rectangle's corners counter-clockwise) that the centre line keeps `reach` from.
+#[derive(Debug, Clone, PartialEq)]
 pub struct ContactPeg {
     /// Index in the scene's `[[obstacles]]` list.
     pub obstacle: usize,
-    pub center: Point,
-    /// The peg's radius plus the object's: how far the centre line stays from `center`.
+    pub core: Vec<Point>,
+    /// A circle's radius plus the object's; a rectangle's: the object's radius.
     pub reach: f64,
+}
+
+impl ContactPeg {
+    /// The peg in the local frame of a clamp at `(x, y)` turned by the angle whose
+    /// `(sin, cos)` is `frame`.
+    fn local(&self, x: f64, y: f64, frame: (f64, f64)) -> Result<Peg, ShapeError> {
+        let mut corners = [Point::origin(); beamplan_contacts::MAX_CORE_VERTICES];
+        for (local, world) in corners.iter_mut().zip(&self.core) {
+            *local = unplace(world, x, y, frame);
+        }
+        match &corners[..self.core.len()] {
+            [center] => Ok(Peg::round(*center, self.reach)),
+            corners => {
+                Peg::rounded_polygon(corners, self.reach).map_err(contact_error(self.obstacle))
+            }
+        }
+    }
 }
 
 /// The contact a configuration rests on.
@@ -132,27 +152,26 @@ impl ContactModel {
         let free = self.free.beam().shape(q.delta, q.phi)?;
         self.free.sample_shape(&free, out);
         let frame = q.theta.sin_cos();
-        let local = |p: &ContactPeg| unplace(&p.center, q.x, q.y, frame);
         let curve = |x: f64| free.deflection(x);
         let bend = free.max_second_derivative();
         let mut entered = None;
-        for peg in &self.pegs {
-            let center = local(peg);
-            let (x, least) = closest(out, free.span(), bend, &curve, center, peg.reach);
-            if least < peg.reach {
+        for contact in &self.pegs {
+            let peg = contact.local(q.x, q.y, frame)?;
+            let (x, least) = closest(out, free.span(), bend, &curve, &peg, peg.radius());
+            if least < peg.radius() {
                 if let Some((first, _, _)) = entered {
                     return Err(ShapeError::TwoContacts {
                         first,
-                        second: peg.obstacle,
+                        second: contact.obstacle,
                     });
                 }
-                entered = Some((peg.obstacle, center, (x, peg.reach)));
+                entered = Some((contact.obstacle, peg, x));
             }
         }
-        let Some((obstacle, center, (x, reach))) = entered else {
+        let Some((obstacle, peg, x)) = entered else {
             return Ok(Equilibrium::Free(free));
         };
-        let span = free.span();
+        let (span, center) = (free.span(), peg.center());
         if center.x <= 0.0 || center.x >= span {
             return Err(ShapeError::Contact {
                 obstacle,
@@ -164,21 +183,15 @@ impl ContactModel {
         } else {
             ObstacleSide::Above
         };
-        let slope = free.derivatives(x)[1];
-        let guess = center.x - side.sign() * reach * slope / slope.hypot(1.0);
-        let peg = Peg {
-            center,
-            radius: reach,
-        };
         let rest = rest_on_peg(
             Family::Spline,
             self.length,
             self.extensible,
-            peg,
+            &peg,
             side,
             q.delta,
             q.phi,
-            (span, guess),
+            (span, x),
         )
         .map_err(contact_error(obstacle))?;
         if !rest.contact.pushes {
@@ -191,17 +204,19 @@ impl ContactModel {
         shape.sample_into(&self.sampler, out);
         let curve = |x: f64| shape.deflection(x);
         let bend = shape.max_second_derivative();
-        let inside = reach * (1.0 - ON_PEG);
-        let (_, least) = closest(out, shape.span(), bend, &curve, center, inside);
+        let inside = peg.radius() * (1.0 - ON_PEG);
+        let (_, least) = closest(out, shape.span(), bend, &curve, &peg, inside);
         if least < inside {
             return Err(ShapeError::ContactPenetrates {
                 obstacle,
-                depth: reach - least,
+                depth: peg.radius() - least,
             });
         }
         for other in self.pegs.iter().filter(|p| p.obstacle != obstacle) {
-            let (_, least) = closest(out, shape.span(), bend, &curve, local(other), other.reach);
-            if least < other.reach {
+            let other_peg = other.local(q.x, q.y, frame)?;
+            let within = other_peg.radius();
+            let (_, least) = closest(out, shape.span(), bend, &curve, &other_peg, within);
+            if least < within {
                 return Err(ShapeError::TwoContacts {
                     first: obstacle,
                     second: other.obstacle,
@@ -220,37 +235,46 @@ impl ContactModel {
 }
 
 /// Where the continuous curve `y = curve(x)` on `[0, span]` (sampled uniform in x as
-/// `points`, `max |v''| <= bend`) comes closest to `center`, and how close, as far as it
-/// matters for `within`: every chord that could hide a point closer than `within` (the
-/// curve strays at most the chord gap from its chords) is refined by golden-section
-/// search on the true curve, its ends included; `(NaN, INFINITY)` when none could.
+/// `points`, `max |v''| <= bend`) comes closest to `peg`'s core, and how close, as far as
+/// it matters for `within`: every chord that could hide a point closer than `within` (the
+/// curve strays at most the chord gap from its chords; a chord is at least its distance
+/// to the core's centre less the core's own radius from the core) is refined by
+/// golden-section search on the true curve, its ends included; `(NaN, INFINITY)` when
+/// none could.
 fn closest(
     points: &[Point],
     span: f64,
     bend: f64,
     curve: &impl Fn(f64) -> f64,
-    center: Point,
+    peg: &Peg,
     within: f64,
 ) -> (f64, f64) {
     let last = points.len() - 1;
     let dx = span / last as f64;
     let near = within + chord_gap(dx, bend);
     let far = (f64::NAN, f64::INFINITY);
+    let center = peg.center();
+    let core_radius = peg
+        .core()
+        .iter()
+        .map(|p| (p - center).norm())
+        .fold(0.0, f64::max);
+    let reach = near + core_radius;
     let (low, high) = points
         .iter()
         .fold((points[0], points[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
-    if center.x < low.x - near
-        || center.x > high.x + near
-        || center.y < low.y - near
-        || center.y > high.y + near
+    if center.x < low.x - reach
+        || center.x > high.x + reach
+        || center.y < low.y - reach
+        || center.y > high.y + reach
     {
         return far;
     }
-    let at = |x: f64| (Point::new(x, curve(x)) - center).norm();
+    let at = |x: f64| peg.distance(Point::new(x, curve(x)));
     points
         .windows(2)
         .enumerate()
-        .filter(|(_, w)| segment_distance(center, w[0], w[1]) < near)
+        .filter(|(_, w)| segment_distance(center, w[0], w[1]) < reach)
         .map(|(i, _)| golden_minimum(&at, i as f64 * dx, ((i + 1) as f64 * dx).min(span)))
         .fold(far, |best, candidate| {
             if candidate.1 < best.1 {

@@ -87,9 +87,13 @@ pub enum Problem {
     )]
     SeedOverflow { seed: u64, runs: u64 },
     #[error(
-        "is modelled for round pegs only: put contact = true on a circle obstacle (or remove it)"
+        "is modelled for circles (round pegs) and rectangles (blocks) only: put contact = true on one of those (or remove it)"
     )]
     ContactNeedsCircle,
+    #[error(
+        "on a rectangle needs object.radius > 0: the object then keeps its radius from the block, whose outline has round corners where the object's tangent is defined"
+    )]
+    ContactNeedsRadius,
     #[error(
         "needs object.model = \"cubic\", not \"{0}\": an object rests on pegs as the cubic (the exact small-deflection optimum), which a support with zero reaction leaves unchanged, so contact is made and released continuously"
     )]

@@ -572,8 +572,10 @@ fn obstacle(
     };
     let contact = match &f.contact {
         Some(c) if *c.get_ref() => {
-            let problem = if f.circle.is_none() {
+            let problem = if f.polygon.is_some() {
                 Some(Problem::ContactNeedsCircle)
+            } else if f.rectangle.is_some() && object.radius <= 0.0 {
+                Some(Problem::ContactNeedsRadius)
             } else if object.model != ModelKind::Cubic {
                 Some(Problem::ContactNeedsCubic(object.model.name()))
             } else if object.robot.is_some() {

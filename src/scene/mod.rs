@@ -230,13 +230,17 @@ impl Scene {
             .obstacles
             .iter()
             .filter(|o| o.contact)
-            .filter_map(|o| match o.kind {
-                ObstacleKind::Circle { center, radius } => Some(ContactPeg {
+            .map(|o| match o.kind {
+                ObstacleKind::Circle { center, radius } => ContactPeg {
                     obstacle: o.index,
-                    center,
+                    core: vec![center],
                     reach: radius + self.object.radius,
-                }),
-                _ => None,
+                },
+                _ => ContactPeg {
+                    obstacle: o.index,
+                    core: o.outline(0),
+                    reach: self.object.radius,
+                },
             })
             .collect();
         if pegs.is_empty() {

@@ -15,9 +15,10 @@ const DENSE: usize = 4001;
 /// own beam model, not the contacts crate) keeps out of every contact peg the object is
 /// free; otherwise it rests on the one peg it enters with its curve clamped at the
 /// origin, meeting the free-end conditions (and the arc length when inextensible),
-/// passing through the contact point on the peg's circle tangent to it, C2 there with the
-/// shear jumping by the reaction, cubic on each piece, pushed (never pulled) away from the
-/// peg's centre, and no point of 4001 inside any peg.
+/// passing through the contact point on the peg's outline (a reach from its core: a
+/// circle's centre, a rectangle's corners) tangent to it, C2 there with the shear jumping
+/// by the reaction, cubic on each piece, pushed (never pulled) away from the peg's centre,
+/// and no point of 4001 inside any peg.
 pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting>, String> {
     let ObjectModel::Contact(model) = scene.model().map_err(|e| e.to_string())? else {
         return Err("not a contact scene".into());
@@ -25,39 +26,51 @@ pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting
     let rest = model.rest(q).map_err(|e| e.to_string())?;
     let o = &scene.object;
     let (sin, cos) = q.theta.sin_cos();
-    let pegs: Vec<(usize, Point2<f64>, f64)> = scene
+    let to_local = |w: &Point2<f64>| {
+        let (dx, dy) = (w.x - q.x, w.y - q.y);
+        Point2::new(cos * dx + sin * dy, cos * dy - sin * dx)
+    };
+    // (index, core in the local frame, reach): a circle's centre, a rectangle's corners.
+    let pegs: Vec<(usize, Vec<Point2<f64>>, f64)> = scene
         .obstacles
         .iter()
         .filter(|p| p.contact)
-        .map(|p| {
-            let ObstacleKind::Circle { center, radius } = p.kind else {
-                unreachable!("contact pegs are circles")
-            };
-            let (dx, dy) = (center.x - q.x, center.y - q.y);
-            let local = Point2::new(cos * dx + sin * dy, cos * dy - sin * dx);
-            (p.index, local, radius + o.radius)
+        .map(|p| match p.kind {
+            ObstacleKind::Circle { center, radius } => {
+                (p.index, vec![to_local(&center)], radius + o.radius)
+            }
+            _ => (
+                p.index,
+                p.outline(0).iter().map(to_local).collect(),
+                o.radius,
+            ),
         })
         .collect();
     let free = Beam::new(BeamModel::Cubic, o.length, o.extensible)
         .and_then(|b| b.shape(q.delta, q.phi))
         .map_err(|e| e.to_string())?;
-    let least = |f: &dyn Fn(f64) -> f64, span: f64, c: Point2<f64>| {
+    let least = |f: &dyn Fn(f64) -> f64, span: f64, core: &[Point2<f64>]| {
         (0..DENSE)
             .map(|i| {
                 let x = span * i as f64 / (DENSE - 1) as f64;
-                (Point2::new(x, f(x)) - c).norm()
+                let p = Point2::new(x, f(x));
+                if inside(core, p) {
+                    0.0
+                } else {
+                    (p - nearest(core, p)).norm()
+                }
             })
             .fold(f64::INFINITY, f64::min)
     };
     let entered: Vec<usize> = pegs
         .iter()
-        .filter(|(_, c, reach)| least(&|x| free.deflection(x), free.span(), *c) < *reach)
+        .filter(|(_, c, reach)| least(&|x| free.deflection(x), free.span(), c) < *reach)
         .map(|p| p.0)
         .collect();
     let Some(resting) = &rest else {
         // Dense points overestimate the least distance by at most ~1e-7 here.
         for (i, c, reach) in &pegs {
-            let d = least(&|x| free.deflection(x), free.span(), *c);
+            let d = least(&|x| free.deflection(x), free.span(), c);
             if d < reach * (1.0 - 1e-6) {
                 return Err(format!(
                     "free, but the free cubic enters peg {i} ({d} < {reach})"
@@ -73,8 +86,9 @@ pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting
             contact.obstacle
         ));
     }
-    let (_, c, reach) = *pegs.iter().find(|p| p.0 == contact.obstacle).unwrap();
-    if least(&|x| free.deflection(x), free.span(), c) > reach * (1.0 + 1e-6) {
+    let (_, core, reach) = pegs.iter().find(|p| p.0 == contact.obstacle).unwrap();
+    let (core, reach) = (core.as_slice(), *reach);
+    if least(&|x| free.deflection(x), free.span(), core) > reach * (1.0 + 1e-6) {
         return Err("rests on a peg the free cubic keeps out of".into());
     }
     let shape = &resting.shape;
@@ -101,13 +115,15 @@ pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting
     if (left[0] - p.y).abs() > tol || (right[0] - p.y).abs() > tol {
         return Err("the curve misses the contact point".into());
     }
-    if ((p - c).norm() - reach).abs() > tol {
+    let foot = nearest(core, p);
+    if ((p - foot).norm() - reach).abs() > tol {
         return Err(format!(
-            "contact {} from the peg centre, not {reach}",
-            (p - c).norm()
+            "contact {} from the peg's core, not {reach}",
+            (p - foot).norm()
         ));
     }
-    let tangency = left[1] * (p.y - c.y) + (p.x - c.x);
+    let normal = (p - foot) / reach;
+    let tangency = normal.x + left[1] * normal.y;
     if tangency.abs() > 1e-9 || (left[1] - right[1]).abs() > 1e-9 {
         return Err(format!("not tangent to the peg ({tangency:e})"));
     }
@@ -134,6 +150,12 @@ pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting
         }
     }
     // The peg pushes the curve away from its centre: up when the centre is below.
+    let c = Point2::from(
+        core.iter()
+            .map(|p| p.coords)
+            .sum::<nalgebra::Vector2<f64>>()
+            / core.len() as f64,
+    );
     let below = shape.deflection(c.x) > c.y;
     if (below && contact.reaction < 0.0) || (!below && contact.reaction > 0.0) {
         return Err(format!(
@@ -141,11 +163,34 @@ pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting
             contact.reaction
         ));
     }
-    for (i, centre, r) in &pegs {
-        let d = least(&|x| shape.deflection(x), span, *centre);
+    for (i, core, r) in &pegs {
+        let d = least(&|x| shape.deflection(x), span, core);
         if d < r * (1.0 - 1e-9) {
             return Err(format!("the resting curve enters peg {i} ({d} < {r})"));
         }
     }
     Ok(rest)
+}
+
+/// The nearest point of `core` (one point, or a convex polygon counter-clockwise) to `p`
+/// on its boundary.
+fn nearest(core: &[Point2<f64>], p: Point2<f64>) -> Point2<f64> {
+    if let [only] = core {
+        return *only;
+    }
+    let n = core.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (core[i], core[(i + 1) % n]);
+            let t = ((p - a).dot(&(b - a)) / (b - a).norm_squared()).clamp(0.0, 1.0);
+            a + (b - a) * t
+        })
+        .min_by(|x, y| (p - x).norm().total_cmp(&(p - y).norm()))
+        .unwrap()
+}
+
+/// Whether `p` is inside the polygon `core` (never for a point core).
+fn inside(core: &[Point2<f64>], p: Point2<f64>) -> bool {
+    let n = core.len();
+    n > 1 && (0..n).all(|i| (core[(i + 1) % n] - core[i]).perp(&(p - core[i])) >= 0.0)
 }

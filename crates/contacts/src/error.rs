@@ -207,9 +207,9 @@ pub enum ContactError {
         /// End slope.
         slope: f64,
     },
-    /// Peg contact: the peg's circle has no part between the ends of the span.
+    /// Peg contact: the peg's outline has no part between the ends of the span.
     #[error(
-        "the peg at local x = {x} (reach {radius}) has no point between the ends of the span \
+        "the peg at local x = {x} (half-width {radius}) has no point between the ends of the span \
          {span} (a contact must keep 2 % of the span from the clamp and the free end): move \
          the peg or the object"
     )]
@@ -221,11 +221,21 @@ pub enum ContactError {
         /// The span.
         span: f64,
     },
+    /// A polygon peg whose corners are not a strictly convex counter-clockwise polygon of
+    /// 3 to [`crate::MAX_CORE_VERTICES`] corners.
+    #[error(
+        "a polygon peg needs 3 to 8 corners forming a strictly convex polygon in \
+         counter-clockwise order, not these {corners}"
+    )]
+    PegCorners {
+        /// How many corners were given.
+        corners: usize,
+    },
     /// Peg contact: no point of the peg's circle in `[lo, hi]` has the curve through it
     /// tangent to the circle.
     #[error(
-        "no point of the peg with local x in [{lo}, {hi}] has the curve through it tangent \
-         to the peg: the object cannot rest on it with these end conditions"
+        "no point of the peg's outline with local x in [{lo}, {hi}] has the curve through \
+         it tangent to the outline: the object cannot rest on it with these end conditions"
     )]
     NoTangentPoint {
         /// Smallest contact abscissa tried.

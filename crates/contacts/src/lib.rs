@@ -11,8 +11,8 @@
 //!   says whether a contact can produce them (an obstacle only pushes).
 //! * Every shape implements [`Shape`]: points uniform in x, `max |v''|`, the curvature
 //!   energy (exact curvature) and the small-slope energy.
-//! * [`rest_on_peg`] rests the object on a round peg: one support where the curve is
-//!   tangent to the peg's circle.
+//! * [`rest_on_peg`] rests the object on a round peg or a rounded convex block: one
+//!   support where the curve is tangent to its outline.
 //!
 //! All inputs are validated; every failure is a [`ContactError`] saying what is wrong and
 //! what would be accepted. Nothing panics or returns NaN for any input.
@@ -35,7 +35,7 @@ mod validate;
 
 pub use contact::{ContactReport, ObstacleSide, REACTION_TOLERANCE, SupportContact};
 pub use error::ContactError;
-pub use peg::{MIN_END_GAP, Peg, PegShape, rest_on_peg};
+pub use peg::{MAX_CORE_VERTICES, MIN_END_GAP, Peg, PegShape, rest_on_peg};
 pub use sampler::{MAX_SAMPLES, Sampler, Shape};
 pub use supports::{
     Family, INEXTENSIBLE_SAFETY, MIN_RCOND, MIN_RELATIVE_GAP, SpeedBound, SupportedBeam,

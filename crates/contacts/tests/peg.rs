@@ -55,12 +55,12 @@ fn a_peg_pressed_into_the_free_curve_holds_every_condition() {
         let normal = Point2::new(-slope, 1.0) / (1.0 + slope * slope).sqrt();
         let depth = rng.range(0.0, 0.5) * radius;
         let center = Point2::new(x, v) - normal.coords * side.sign() * (radius - depth);
-        let peg = Peg { center, radius };
+        let peg = Peg::round(center, radius);
         let Ok(rest) = rest_on_peg(
             Family::Spline,
             length,
             extensible,
-            peg,
+            &peg,
             side,
             delta,
             phi,
@@ -125,12 +125,12 @@ fn a_peg_touching_the_free_curve_carries_no_load() {
         };
         let normal = Point2::new(-slope, 1.0) / (1.0 + slope * slope).sqrt();
         let center = Point2::new(x, v) - normal.coords * side.sign() * radius;
-        let peg = Peg { center, radius };
+        let peg = Peg::round(center, radius);
         let rest = rest_on_peg(
             Family::Spline,
             length,
             extensible,
-            peg,
+            &peg,
             side,
             delta,
             phi,
@@ -160,15 +160,12 @@ fn the_reaction_grows_from_zero_as_the_peg_presses_in() {
     for k in 1..=10 {
         let depth = 0.002 * k as f64;
         let center = Point2::new(x, v) - normal.coords * (0.05 - depth);
-        let peg = Peg {
-            center,
-            radius: 0.05,
-        };
+        let peg = Peg::round(center, 0.05);
         let rest = rest_on_peg(
             Family::Spline,
             1.0,
             false,
-            peg,
+            &peg,
             ObstacleSide::Below,
             0.1,
             0.2,
@@ -200,4 +197,107 @@ fn a_support_near_the_free_end_has_a_span_at_the_rounding_floor() {
             .unwrap_or_else(|e| panic!("x = {x}: {e}"));
         assert!((shape.arc_length() - 1.0).abs() <= 1e-12, "x = {x}");
     }
+}
+
+/// The nearest point of the convex polygon `corners` (counter-clockwise) to `p` outside it.
+fn nearest_on_polygon(corners: &[Point2<f64>], p: Point2<f64>) -> Point2<f64> {
+    let n = corners.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (corners[i], corners[(i + 1) % n]);
+            let t = ((p - a).dot(&(b - a)) / (b - a).norm_squared()).clamp(0.0, 1.0);
+            a + (b - a) * t
+        })
+        .min_by(|x, y| (p - x).norm().total_cmp(&(p - y).norm()))
+        .unwrap()
+}
+
+#[test]
+fn a_block_pressed_into_the_free_curve_holds_every_condition_where_it_rests() {
+    let mut rng = Rng(73);
+    let (mut solved, mut clear, mut on_face) = (0, 0, 0);
+    for case in 0..600 {
+        let length = 1.0;
+        let extensible = case % 2 == 0;
+        let (delta, phi) = (rng.range(-0.3, 0.3), rng.range(-0.6, 0.6));
+        let curve = free(length, extensible, delta, phi);
+        let l = curve.span();
+        let x = rng.range(0.25, 0.75) * l;
+        let v = curve.derivatives(x)[0];
+        let side = if case % 4 < 2 {
+            ObstacleSide::Below
+        } else {
+            ObstacleSide::Above
+        };
+        // A rotated block whose nearest face or corner is pushed up to 0.02 past the curve.
+        let (hw, hh, angle) = (
+            rng.range(0.02, 0.2),
+            rng.range(0.02, 0.2),
+            rng.range(-0.8, 0.8),
+        );
+        let radius = 0.01;
+        let (sin, cos) = f64::sin_cos(angle);
+        let reach = hw * sin.abs() + hh * cos.abs() + radius;
+        let center = Point2::new(x, v - side.sign() * (reach - rng.range(0.0, 0.02)));
+        let corners: Vec<Point2<f64>> = [(-hw, -hh), (hw, -hh), (hw, hh), (-hw, hh)]
+            .iter()
+            .map(|&(a, b)| center + nalgebra::Vector2::new(cos * a - sin * b, sin * a + cos * b))
+            .collect();
+        let peg = Peg::rounded_polygon(&corners, radius).unwrap();
+        let Ok(rest) = rest_on_peg(
+            Family::Spline,
+            length,
+            extensible,
+            &peg,
+            side,
+            delta,
+            phi,
+            (l, x),
+        ) else {
+            continue;
+        };
+        solved += 1;
+        let (shape, c) = (&rest.shape, rest.contact.position);
+        let [vs, ds, _] = shape.derivatives(c.x);
+        let tol = 1e-10;
+        let foot = nearest_on_polygon(&corners, c);
+        assert!(
+            ((c - foot).norm() - radius).abs() <= tol,
+            "case {case}: off the outline"
+        );
+        assert!(
+            (vs - c.y).abs() <= tol,
+            "case {case}: not through the contact"
+        );
+        let normal = (c - foot) / radius;
+        let tangency = normal.x + ds * normal.y;
+        assert!(
+            tangency.abs() <= 1e-9,
+            "case {case}: not tangent ({tangency:e})"
+        );
+        let [v_end, d_end, _] = shape.derivatives(shape.span());
+        assert!((v_end - delta).abs() <= tol && (d_end - phi.tan()).abs() <= 1e-10);
+        if !rest.contact.pushes {
+            continue;
+        }
+        let least = (0..=4000)
+            .map(|i| {
+                let x = shape.span() * i as f64 / 4000.0;
+                peg.distance(Point2::new(x, shape.derivatives(x)[0]))
+            })
+            .fold(f64::INFINITY, f64::min);
+        if least >= radius * (1.0 - 1e-9) {
+            clear += 1;
+            // On a face: the foot is inside an edge, not at a corner.
+            on_face += usize::from(corners.iter().all(|k| (foot - k).norm() > 1e-9));
+        }
+    }
+    eprintln!(
+        "{solved} of 600 tangent points found, {clear} pushing and clear of the block, {on_face} of them on a face"
+    );
+    assert!(solved >= 500, "{solved} of 600 solved");
+    assert!(
+        clear >= 400 && on_face >= 5,
+        "{clear} clear, {on_face} on a face"
+    );
 }
