@@ -382,3 +382,30 @@ fn the_block_rest_goal_lies_on_the_blocks_top_face_only_through_contact() {
         "{why}"
     );
 }
+
+/// Pins a fixed bug found in review: a block reaching past the free end (a table under a
+/// cable's tip) was refused as "entered at an end" because its centre lay beyond the
+/// span, though the cable rests on its face well inside.
+#[test]
+fn a_cable_rests_on_a_table_that_reaches_past_its_free_end() {
+    let q = Config::from_array([0.0, 0.0, 0.0, 0.0, 0.8]);
+    for reach in [1.0, 1.6] {
+        let left = 0.5;
+        let scene = block_scene(
+            [0.5 * (left + reach), -0.2],
+            [0.5 * (reach - left), 0.1],
+            0.0,
+        );
+        assert!(
+            ValidityChecker::new(&scene)
+                .unwrap()
+                .check_state(&q)
+                .is_ok(),
+            "{reach}"
+        );
+        let rest = recheck_contact_state(&scene, &q)
+            .unwrap()
+            .expect("rests on the table");
+        assert!(rest.contact.reaction > 0.0 && (rest.contact.point.y + 0.09).abs() < 1e-9);
+    }
+}

@@ -6,12 +6,12 @@
 //! function of it. The equilibrium is the cubic (the exact small-deflection optimum) when
 //! that curve keeps out of every contact peg, and otherwise the clamped spline through one
 //! support where the curve is tangent to the outline of the peg it enters (a circle, or a
-//! rectangle with corners rounded by the object's radius), pushed away from the peg's
-//! centre ([`beamplan_contacts::rest_on_peg`]). With zero reaction the two coincide, so
+//! rectangle with corners rounded by the object's radius), pushed away from the peg
+//! ([`beamplan_contacts::rest_on_peg`]). With zero reaction the two coincide, so
 //! contact is made and released continuously, exactly where the reaction is zero. A
 //! configuration is then invalid (no shape) when the support would have to pull, the
-//! resting curve still enters a peg, two pegs would be touched at once, or the peg is
-//! entered at an end of the object.
+//! resting curve still enters a peg, two pegs would be touched at once, or no tangent
+//! point lies between the clamp and the free end (2 % of the span from each).
 //!
 //! The shape depends on where the clamp is relative to the pegs, so unlike the other
 //! models this one reads the whole configuration, and it has no motion bound: its motions
@@ -54,6 +54,11 @@ impl ContactPeg {
         let mut corners = [Point::origin(); beamplan_contacts::MAX_CORE_VERTICES];
         for (local, world) in corners.iter_mut().zip(&self.core) {
             *local = unplace(world, x, y, frame);
+        }
+        if self.core.len() > corners.len() {
+            return Err(contact_error(self.obstacle)(ContactError::PegCorners {
+                corners: self.core.len(),
+            }));
         }
         match &corners[..self.core.len()] {
             [center] => Ok(Peg::round(*center, self.reach)),
@@ -171,18 +176,15 @@ impl ContactModel {
         let Some((obstacle, peg, x)) = entered else {
             return Ok(Equilibrium::Free(free));
         };
-        let (span, center) = (free.span(), peg.center());
-        if center.x <= 0.0 || center.x >= span {
-            return Err(ShapeError::Contact {
-                obstacle,
-                why: "the object enters it at an end (its centre is not between the clamp and the free end along the object)".into(),
-            });
-        }
-        let side = if free.deflection(center.x) > center.y {
+        // The side: where the free curve passes the middle of the peg's cross-section, at
+        // the peg's centre or, past an end of the curve, at the end.
+        let (at, middle) = peg.middle_within(0.0, free.span());
+        let side = if free.deflection(at.clamp(0.0, free.span())) > middle {
             ObstacleSide::Below
         } else {
             ObstacleSide::Above
         };
+        let span = free.span();
         let rest = rest_on_peg(
             Family::Spline,
             self.length,

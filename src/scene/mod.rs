@@ -236,6 +236,7 @@ impl Scene {
                     core: vec![center],
                     reach: radius + self.object.radius,
                 },
+                // Rectangles (loading refuses polygons): four corners counter-clockwise.
                 _ => ContactPeg {
                     obstacle: o.index,
                     core: o.outline(0),

@@ -31,8 +31,8 @@ pub struct Obstacle {
     /// Its position in the scene file's `[[obstacles]]` list.
     pub index: usize,
     pub kind: ObstacleKind,
-    /// The object may rest on it (a round peg): a frictionless roller support that only
-    /// pushes. Collision checks leave it to the shape model ([`crate::model::ContactModel`]).
+    /// The object may rest on it (a circle: a round peg; a rectangle: a block): a
+    /// frictionless roller support that only pushes. Collision checks leave it to the shape model ([`crate::model::ContactModel`]).
     pub contact: bool,
 }
 

@@ -17,8 +17,8 @@ const DENSE: usize = 4001;
 /// origin, meeting the free-end conditions (and the arc length when inextensible),
 /// passing through the contact point on the peg's outline (a reach from its core: a
 /// circle's centre, a rectangle's corners) tangent to it, C2 there with the shear jumping
-/// by the reaction, cubic on each piece, pushed (never pulled) away from the peg's centre,
-/// and no point of 4001 inside any peg.
+/// by the reaction, cubic on each piece, pushed (never pulled) away from the peg (the
+/// reaction along the outline's normal there), and no point of 4001 inside any peg.
 pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting>, String> {
     let ObjectModel::Contact(model) = scene.model().map_err(|e| e.to_string())? else {
         return Err("not a contact scene".into());
@@ -149,17 +149,11 @@ pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting
             return Err(format!("piece {piece} is not a cubic (v''' {t1} and {t2})"));
         }
     }
-    // The peg pushes the curve away from its centre: up when the centre is below.
-    let c = Point2::from(
-        core.iter()
-            .map(|p| p.coords)
-            .sum::<nalgebra::Vector2<f64>>()
-            / core.len() as f64,
-    );
-    let below = shape.deflection(c.x) > c.y;
-    if (below && contact.reaction < 0.0) || (!below && contact.reaction > 0.0) {
+    // The peg pushes the curve away from itself: the reaction (along local y) has the
+    // sign of the outline's normal at the contact, which points from the core to the curve.
+    if contact.reaction * normal.y < 0.0 {
         return Err(format!(
-            "the peg pulls (reaction {}, centre below: {below})",
+            "the peg pulls (reaction {}, normal {normal:?})",
             contact.reaction
         ));
     }

@@ -225,7 +225,7 @@ pub enum ContactError {
     /// 3 to [`crate::MAX_CORE_VERTICES`] corners.
     #[error(
         "a polygon peg needs 3 to 8 corners forming a strictly convex polygon in \
-         counter-clockwise order, not these {corners}"
+         counter-clockwise order ({corners} corners given)"
     )]
     PegCorners {
         /// How many corners were given.

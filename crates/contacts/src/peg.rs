@@ -147,6 +147,48 @@ impl Peg {
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// Where to tell which side of a curve on `[lo, hi]` the obstacle is on: the abscissa
+    /// of its centre clamped to `[lo, hi]` and to the core's x-extent, and the middle of the
+    /// core's vertical cross-section there.
+    pub fn middle_within(&self, lo: f64, hi: f64) -> (f64, f64) {
+        let core = self.core();
+        let (left, right) = core
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, r), p| {
+                (l.min(p.x), r.max(p.x))
+            });
+        let x = self
+            .center()
+            .x
+            .clamp(lo.max(left), hi.min(right).max(lo.max(left)));
+        let x = x.clamp(left, right);
+        let n = core.len();
+        let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
+        for i in 0..n {
+            let (a, b) = (core[i], core[(i + 1) % n]);
+            let y = if a.x == b.x {
+                if a.x != x {
+                    continue;
+                }
+                low = low.min(a.y.min(b.y));
+                high = high.max(a.y.max(b.y));
+                continue;
+            } else {
+                let t = (x - a.x) / (b.x - a.x);
+                if !(0.0..=1.0).contains(&t) {
+                    continue;
+                }
+                a.y + t * (b.y - a.y)
+            };
+            low = low.min(y);
+            high = high.max(y);
+        }
+        if n == 1 || low > high {
+            return (x, self.center().y);
+        }
+        (x, 0.5 * (low + high))
+    }
+
     /// The outline's x-extent.
     fn x_range(&self) -> (f64, f64) {
         let (lo, hi) = self
@@ -180,8 +222,10 @@ impl Peg {
         let core = self.core();
         for &v in core {
             let v = flip(v);
+            // At the outline's very ends rounding can put `x` a hair outside the arc.
             let dx = x - v.x;
-            if dx.abs() <= r {
+            if dx.abs() <= r * (1.0 + 4.0 * f64::EPSILON) {
+                let dx = dx.clamp(-r, r);
                 let h = (r * r - dx * dx).max(0.0).sqrt();
                 offer(Point2::new(x, v.y + h), Vector2::new(dx / r, h / r));
             }
