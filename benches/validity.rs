@@ -7,7 +7,7 @@ use beamplan::scene::Scene;
 use beamplan::settings::MotionCheck;
 use beamplan::space::{Config, StateSpace};
 use beamplan::validity::{Validity, ValidityChecker};
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{Bencher, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -36,6 +36,15 @@ fn field(n: usize) -> Scene {
     Scene::parse(Path::new("field.toml"), &text).unwrap()
 }
 
+/// Checks `queries` in turn, one per iteration.
+fn check_in_turn(b: &mut Bencher, checker: &mut ValidityChecker, queries: &[Config]) {
+    let mut i = 0;
+    b.iter(|| {
+        i += 1;
+        black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
+    })
+}
+
 fn states(scene: &Scene, count: usize) -> Vec<Config> {
     let space = scene.space();
     let mut rng = ChaCha8Rng::seed_from_u64(1);
@@ -49,12 +58,8 @@ fn state_check(c: &mut Criterion) {
         let scene = field(n);
         let queries = states(&scene, 512);
         let mut checker = ValidityChecker::new(&scene).unwrap();
-        let mut i = 0;
         group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| {
-                i += 1;
-                black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
-            })
+            check_in_turn(b, &mut checker, queries.as_slice())
         });
     }
     group.finish();
@@ -107,12 +112,8 @@ fn curved_slot(c: &mut Criterion) {
         })
         .collect();
     let mut checker = ValidityChecker::new(&scene).unwrap();
-    let mut i = 0;
     c.bench_function("validity/state_curved_slot", |b| {
-        b.iter(|| {
-            i += 1;
-            black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
-        })
+        check_in_turn(b, &mut checker, &queries)
     });
 }
 
@@ -126,13 +127,7 @@ fn elastica_state(c: &mut Criterion) {
         let scene = Scene::parse(Path::new("hook-peg.toml"), &text).unwrap();
         let queries = states(&scene, 512);
         let mut checker = ValidityChecker::new(&scene).unwrap();
-        let mut i = 0;
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                i += 1;
-                black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
-            })
-        });
+        group.bench_function(name, |b| check_in_turn(b, &mut checker, queries.as_slice()));
     }
     group.finish();
 }
@@ -144,13 +139,7 @@ fn held_state(c: &mut Criterion) {
     let queries = states(&scene, 512);
     let mut checker = ValidityChecker::new(&scene).unwrap();
     let mut group = c.benchmark_group("validity/held");
-    let mut i = 0;
-    group.bench_function("state", |b| {
-        b.iter(|| {
-            i += 1;
-            black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
-        })
-    });
+    group.bench_function("state", |b| check_in_turn(b, &mut checker, &queries));
     group.finish();
 }
 
@@ -171,13 +160,7 @@ fn contact_state(c: &mut Criterion) {
     assert!(resting.iter().all(|q| checker.check_state(q).is_ok()));
     let mut group = c.benchmark_group("validity/contact");
     for (name, queries) in [("mixed", &mixed), ("resting", &resting)] {
-        let mut i = 0;
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                i += 1;
-                black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
-            })
-        });
+        group.bench_function(name, |b| check_in_turn(b, &mut checker, queries.as_slice()));
     }
     group.finish();
 }

@@ -35,6 +35,9 @@ pub fn densify(space: &impl StateSpace, path: &[Config], spacing: f64) -> Vec<Co
     dense
 }
 
+/// How large grippers are drawn, as a share of the object's length.
+pub const GRIPPER_SHARE: f64 = 0.06;
+
 /// The outlines of the grippers of an object held at both ends in `q`, each an open jaw of
 /// 4 points around one end (mouth toward the object, `size` deep and `size` wide): first
 /// the clamp's (behind `(x0, y0)` along `-theta0`), then the far one's (beyond the far end

@@ -63,7 +63,7 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
         1.5 * px
     };
     let held_both = scene.object.held == Held::Both;
-    let gripper = 0.06 * scene.object.length;
+    let gripper = crate::placement::GRIPPER_SHARE * scene.object.length;
     let mut svg = String::new();
     let _ = writeln!(
         svg,

@@ -9,14 +9,13 @@ mod common;
 use std::path::Path;
 
 use beamplan::model::{ObjectModel, ShapeModel};
-use beamplan::planning::{PlanRequest, plan_scene};
 use beamplan::scene::Scene;
 use beamplan::settings::Algorithm;
 use beamplan::space::Config;
 use beamplan::validity::{Invalidity, Validity, ValidityChecker};
 use common::command::{beamplan_in, scratch};
 use common::contact::recheck_contact_state;
-use common::scenes::shipped_named;
+use common::scenes::{plan_first, shipped_named};
 
 fn drape() -> Scene {
     shipped_named("peg-drape")
@@ -69,12 +68,7 @@ fn rrt_connect_drapes_the_cable_on_nine_of_ten_seeds_through_valid_contact_state
     let scene = drape();
     let mut solved = 0;
     for seed in 0..10 {
-        let request = PlanRequest {
-            seed,
-            first_solution: true,
-            ..PlanRequest::for_scene(&scene)
-        };
-        let planned = plan_scene(&scene, &request, None).unwrap();
+        let planned = plan_first(&scene, scene.planner.algorithm, seed);
         if !planned.solved() {
             continue;
         }
@@ -97,12 +91,7 @@ fn rrt_connect_drapes_the_cable_on_nine_of_ten_seeds_through_valid_contact_state
 fn every_planner_drapes_the_cable() {
     let scene = drape();
     for algorithm in Algorithm::ALL {
-        let request = PlanRequest {
-            algorithm,
-            first_solution: true,
-            ..PlanRequest::for_scene(&scene)
-        };
-        let planned = plan_scene(&scene, &request, None).unwrap();
+        let planned = plan_first(&scene, algorithm, scene.planner.seed);
         assert!(planned.solved(), "{}", algorithm.name());
         let last = planned.path.last().unwrap();
         assert!(recheck_contact_state(&scene, last).unwrap().is_some());

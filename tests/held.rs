@@ -325,13 +325,7 @@ fn the_held_model_is_the_crates_held_rod() {
 fn same_seed_same_held_path_for_every_planner() {
     let scene = common::scenes::shipped_named("parallel-grippers");
     for algorithm in beamplan::settings::Algorithm::ALL {
-        let request = |seed| beamplan::planning::PlanRequest {
-            algorithm,
-            seed,
-            first_solution: true,
-            ..beamplan::planning::PlanRequest::for_scene(&scene)
-        };
-        let plan = |seed| beamplan::planning::plan_scene(&scene, &request(seed), None).unwrap();
+        let plan = |seed| common::scenes::plan_first(&scene, algorithm, seed);
         let (a, b) = (plan(2), plan(2));
         assert!(a.solved(), "{}", algorithm.name());
         assert_eq!(a.raw, b.raw, "{}", algorithm.name());

@@ -9,14 +9,13 @@ use std::path::Path;
 use beamplan::beam::{Beam, BeamModel};
 use beamplan::geometry::Point;
 use beamplan::model::BeamCurve;
-use beamplan::planning::{PlanRequest, plan_scene};
 use beamplan::scene::{ObstacleKind, Scene};
 use beamplan::settings::{Algorithm, MotionCheck};
 use beamplan::space::{Config, StateSpace};
 use beamplan::validity::{Uncertified, ValidityChecker};
 use chainfit::fit_to_end;
 use common::command::{beamplan_in, scratch};
-use common::scenes::shipped_named;
+use common::scenes::{plan_first, shipped_named};
 
 /// The corners of each module (rectangle of the robot's width along each chord), placed.
 fn module_corners(scene: &Scene, q: &Config) -> (Vec<[Point; 4]>, Vec<f64>) {
@@ -96,13 +95,7 @@ fn every_planner_plans_the_robot_through_the_windows() {
     for algorithm in Algorithm::ALL {
         let mut solved = 0;
         for seed in 0..4 {
-            let request = PlanRequest {
-                algorithm,
-                seed,
-                first_solution: true,
-                ..PlanRequest::for_scene(&scene)
-            };
-            let planned = plan_scene(&scene, &request, None).unwrap();
+            let planned = plan_first(&scene, algorithm, seed);
             if !planned.solved() {
                 continue;
             }

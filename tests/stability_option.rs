@@ -1,10 +1,12 @@
 //! `[object] require_stable = true`: unstable equilibria are invalid states.
 
+mod common;
+
 use std::path::Path;
 
-use beamplan::planning::{PlanRequest, plan_scene};
 use beamplan::scene::Scene;
 use beamplan::settings::Algorithm;
+use common::scenes::plan_first;
 
 fn hook_peg(extra: &str) -> Result<Scene, String> {
     let text = std::fs::read_to_string("scenes/hook-peg.toml").unwrap();
@@ -20,13 +22,7 @@ fn stable_only_plans_keep_every_waypoint_stable() {
     assert!(scene.object.require_stable);
     let mut solved = 0;
     for seed in 0..3 {
-        let request = PlanRequest {
-            algorithm: Algorithm::RrtConnect,
-            seed,
-            first_solution: true,
-            ..PlanRequest::for_scene(&scene)
-        };
-        let planned = plan_scene(&scene, &request, None).unwrap();
+        let planned = plan_first(&scene, Algorithm::RrtConnect, seed);
         if !planned.solved() {
             continue;
         }

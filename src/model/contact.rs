@@ -18,55 +18,32 @@
 //! are checked at the resolution (measured displacements, halved until consecutive shapes
 //! are that close; a jump between contact states fails the check).
 
+use std::convert::Infallible;
 use std::f64::consts::FRAC_PI_2;
 
 use beamplan_contacts::{
     ContactError, Family, ObstacleSide, Peg, Sampler, Shape as _, SupportedShape, rest_on_peg,
+    root::golden,
 };
 
 use super::{GraphModel, MotionBound, Sampled, ShapeModel};
 use crate::beam::{BeamModel, Shape, ShapeError};
-use crate::geometry::{Point, unplace};
+use crate::geometry::{Point, point_segment_distance_sq};
 use crate::space::{Config, Interval};
 
 /// Relative depth under which a point of a resting curve counts as on its peg's outline
 /// (the tangency is found to ~1e-14).
 const ON_PEG: f64 = 1e-9;
-/// Golden-section steps that refine a curve's distance to a peg along one chord (the
-/// interval shrinks to 0.618^40 ~ 5e-9 of the chord, the distance's error to its square).
-const DISTANCE_STEPS: usize = 40;
+/// The share of a chord to which golden-section search refines the curve's distance to a
+/// peg (the distance's error is of its square).
+const GOLDEN_TOLERANCE: f64 = 5e-9;
 
-/// A peg the object may rest on, in world coordinates: a core (a circle's centre, a
-/// rectangle's corners counter-clockwise) that the centre line keeps `reach` from.
+/// A peg the object may rest on: its `[[obstacles]]` index and its shape in world
+/// coordinates (checked once, when the scene is loaded).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactPeg {
-    /// Index in the scene's `[[obstacles]]` list.
     pub obstacle: usize,
-    pub core: Vec<Point>,
-    /// A circle's radius plus the object's; a rectangle's: the object's radius.
-    pub reach: f64,
-}
-
-impl ContactPeg {
-    /// The peg in the local frame of a clamp at `(x, y)` turned by the angle whose
-    /// `(sin, cos)` is `frame`.
-    fn local(&self, x: f64, y: f64, frame: (f64, f64)) -> Result<Peg, ShapeError> {
-        let mut corners = [Point::origin(); beamplan_contacts::MAX_CORE_VERTICES];
-        for (local, world) in corners.iter_mut().zip(&self.core) {
-            *local = unplace(world, x, y, frame);
-        }
-        if self.core.len() > corners.len() {
-            return Err(contact_error(self.obstacle)(ContactError::PegCorners {
-                corners: self.core.len(),
-            }));
-        }
-        match &corners[..self.core.len()] {
-            [center] => Ok(Peg::round(*center, self.reach)),
-            corners => {
-                Peg::rounded_polygon(corners, self.reach).map_err(contact_error(self.obstacle))
-            }
-        }
-    }
+    pub peg: Peg,
 }
 
 /// The contact a configuration rests on.
@@ -161,7 +138,7 @@ impl ContactModel {
         let bend = free.max_second_derivative();
         let mut entered = None;
         for contact in &self.pegs {
-            let peg = contact.local(q.x, q.y, frame)?;
+            let peg = contact.peg.in_frame(Point::new(q.x, q.y), frame);
             let (x, least) = closest(out, free.span(), bend, &curve, &peg, peg.radius());
             if least < peg.radius() {
                 if let Some((first, _, _)) = entered {
@@ -215,7 +192,7 @@ impl ContactModel {
             });
         }
         for other in self.pegs.iter().filter(|p| p.obstacle != obstacle) {
-            let other_peg = other.local(q.x, q.y, frame)?;
+            let other_peg = other.peg.in_frame(Point::new(q.x, q.y), frame);
             let within = other_peg.radius();
             let (_, least) = closest(out, shape.span(), bend, &curve, &other_peg, within);
             if least < within {
@@ -276,7 +253,7 @@ fn closest(
     points
         .windows(2)
         .enumerate()
-        .filter(|(_, w)| segment_distance(center, w[0], w[1]) < reach)
+        .filter(|(_, w)| point_segment_distance_sq(&center, &w[0], &w[1]) < reach * reach)
         .map(|(i, _)| golden_minimum(&at, i as f64 * dx, ((i + 1) as f64 * dx).min(span)))
         .fold(far, |best, candidate| {
             if candidate.1 < best.1 {
@@ -287,26 +264,17 @@ fn closest(
         })
 }
 
-/// The least of `f` on `[a, b]`: golden-section search, the ends compared too (the
-/// distance to a point is unimodal along one chord's stretch of a gently curved graph,
-/// but its least may sit at an end).
-fn golden_minimum(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
-    const G: f64 = 0.618_033_988_749_894_8;
-    let ends = [(a, f(a)), (b, f(b))];
-    let (mut x1, mut x2) = (b - G * (b - a), a + G * (b - a));
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..DISTANCE_STEPS {
-        if f1 <= f2 {
-            (b, x2, f2) = (x2, x1, f1);
-            x1 = b - G * (b - a);
-            f1 = f(x1);
-        } else {
-            (a, x1, f1) = (x1, x2, f2);
-            x2 = a + G * (b - a);
-            f2 = f(x2);
-        }
-    }
-    [(x1, f1), (x2, f2), ends[0], ends[1]]
+/// The least of `f` on `[a, b]`: golden-section search (to 5e-9 of the interval), the
+/// ends compared too (the distance to a point is unimodal along one chord's stretch of a
+/// gently curved graph, but its least may sit at an end).
+fn golden_minimum(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
+    let Ok(inner) = golden(
+        |x| Ok::<_, Infallible>(f(x)),
+        a,
+        b,
+        GOLDEN_TOLERANCE * (b - a),
+    );
+    [inner, (a, f(a)), (b, f(b))]
         .into_iter()
         .fold((f64::NAN, f64::INFINITY), |best, c| {
             if c.1 < best.1 { c } else { best }
@@ -316,13 +284,6 @@ fn golden_minimum(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64)
 /// How far the curve strays from a chord `dx` long where `|v''| <= bend`.
 fn chord_gap(dx: f64, bend: f64) -> f64 {
     dx * dx / 8.0 * bend
-}
-
-/// Distance from `p` to the segment `a b`.
-fn segment_distance(p: Point, a: Point, b: Point) -> f64 {
-    let ab = b - a;
-    let t = ((p - a).dot(&ab) / ab.norm_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
-    (p - (a + ab * t)).norm()
 }
 
 /// `count` points equally spaced in arc length along the polyline `dense`.

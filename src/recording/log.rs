@@ -9,7 +9,7 @@ use rerun::{LineStrips2D, Points2D, Radius, RecordingStream, Scalars, Transform3
 
 use crate::geometry::Point;
 use crate::model::{ChainModel, ObjectModel, ShapeModel};
-use crate::placement::{densify, gripper_outlines, world_curve};
+use crate::placement::{GRIPPER_SHARE, densify, gripper_outlines, world_curve};
 use crate::planning::SearchObserver;
 use crate::scene::{Held, Scene};
 use crate::space::{Config, StateSpace};
@@ -111,7 +111,7 @@ impl<'r> PlanLog<'r> {
             samples: model.samples().max(32),
             chain: None,
             grippers: match model {
-                ObjectModel::Held(m) => Some(0.06 * m.length()),
+                ObjectModel::Held(m) => Some(GRIPPER_SHARE * m.length()),
                 _ => None,
             },
         }

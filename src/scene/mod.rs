@@ -13,6 +13,8 @@ pub use index::{Leaf, ObstacleIndex};
 pub use obstacle::{Obstacle, ObstacleKind, check_simple_polygon};
 
 use crate::model::ShapeError;
+use beamplan_contacts::Peg;
+
 use crate::model::{ChainModel, ContactModel, ContactPeg, HeldModel, ModelKind, ObjectModel};
 use crate::settings::{Algorithm, MotionCheck};
 use crate::space::{Config, ConfigSpace, Deformations, Interval, Workspace};
@@ -226,24 +228,29 @@ impl Scene {
     /// # Errors
     /// When the model cannot be built (a loaded scene's always can).
     pub fn model(&self) -> Result<ObjectModel, ShapeError> {
-        let pegs: Vec<ContactPeg> = self
+        let radius = self.object.radius;
+        let pegs = self
             .obstacles
             .iter()
             .filter(|o| o.contact)
-            .map(|o| match o.kind {
-                ObstacleKind::Circle { center, radius } => ContactPeg {
+            .map(|o| {
+                let peg = match o.kind {
+                    ObstacleKind::Circle { center, radius: r } => {
+                        Ok(Peg::round(center, r + radius))
+                    }
+                    // Loading refuses polygons: four corners counter-clockwise.
+                    _ => Peg::rounded_polygon(&o.outline(0), radius),
+                };
+                peg.map(|peg| ContactPeg {
                     obstacle: o.index,
-                    core: vec![center],
-                    reach: radius + self.object.radius,
-                },
-                // Rectangles (loading refuses polygons): four corners counter-clockwise.
-                _ => ContactPeg {
+                    peg,
+                })
+                .map_err(|e| ShapeError::Contact {
                     obstacle: o.index,
-                    core: o.outline(0),
-                    reach: self.object.radius,
-                },
+                    why: e.to_string(),
+                })
             })
-            .collect();
+            .collect::<Result<Vec<_>, _>>()?;
         if pegs.is_empty() {
             return self.object.model();
         }

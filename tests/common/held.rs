@@ -1,10 +1,11 @@
 //! An independent recheck of a state of an object held at both ends.
 
-use beamplan::geometry::{Point, segment_segment_distance_sq};
+use beamplan::geometry::{Point, convex_contains, place, segment_segment_distance_sq};
 use beamplan::scene::{ObstacleKind, Scene};
 use beamplan::space::Config;
 
-/// The held elastica (on the scene's branch) solved again at 129 points meets the far gripper's pose to 1e-9, is
+/// The held elastica (on the scene's branch) solved again at 129 points meets the far
+/// gripper's pose (position and tangent angle) to 1e-9, is
 /// stable by the full conjugate-point test, and keeps every segment clear of the
 /// workspace bounds and of the (rectangular) obstacles by more than the radius.
 pub fn recheck_held_state(scene: &Scene, q: &Config) -> Result<(), String> {
@@ -15,15 +16,18 @@ pub fn recheck_held_state(scene: &Scene, q: &Config) -> Result<(), String> {
     if (tip.x - q.span).abs() > 1e-9 || (tip.y - q.delta).abs() > 1e-9 {
         return Err(format!("tip {tip:?}"));
     }
+    if (rod.tip_angle() - q.phi).abs() > 1e-9 {
+        return Err(format!("tip angle {} for phi {}", rod.tip_angle(), q.phi));
+    }
     if !rod.stability().map_err(|e| e.to_string())?.is_stable() {
         return Err("unstable".into());
     }
-    let (sin, cos) = q.theta.sin_cos();
+    let frame = q.theta.sin_cos();
     let r = scene.object.radius;
     let world: Vec<Point> = rod
         .points()
         .iter()
-        .map(|p| Point::new(q.x + cos * p.x - sin * p.y, q.y + sin * p.x + cos * p.y))
+        .map(|p| place(p, q.x, q.y, frame))
         .collect();
     let (min, max) = (scene.workspace.min, scene.workspace.max);
     for w in &world {
@@ -35,16 +39,10 @@ pub fn recheck_held_state(scene: &Scene, q: &Config) -> Result<(), String> {
         let ObstacleKind::Rectangle { .. } = o.kind else {
             return Err("the held scenes' obstacles are rectangles".into());
         };
+        // Counter-clockwise.
         let corners = o.outline(0);
         for s in world.windows(2) {
-            let inside = corners
-                .iter()
-                .zip(corners.iter().cycle().skip(1))
-                .all(|(a, b)| (b - a).perp(&(s[0] - a)) >= 0.0)
-                || corners
-                    .iter()
-                    .zip(corners.iter().cycle().skip(1))
-                    .all(|(a, b)| (b - a).perp(&(s[0] - a)) <= 0.0);
+            let inside = convex_contains(&corners, &s[0]);
             let distance = corners
                 .iter()
                 .zip(corners.iter().cycle().skip(1))

@@ -3,7 +3,9 @@
 
 use std::path::Path;
 
+use beamplan::planning::{PlanRequest, Planned, plan_scene};
 use beamplan::scene::Scene;
+use beamplan::settings::Algorithm;
 
 /// A 4 x 3 workspace, a straight-start object of length 1 with `object` extra keys, the
 /// given obstacle tables, start and goal left and right.
@@ -58,4 +60,16 @@ pub fn enclosed_goal_text() -> String {
             "goal = [2.5, 1.6, 0.6, 0.35, 0.8]",
             "goal = [2.5, 1.5, 0.0, 0.0, 0.0]",
         )
+}
+
+/// `algorithm` on `scene` with `seed`, stopped at its first solution (or the scene's time
+/// limit), as `beamplan plan` runs it.
+pub fn plan_first(scene: &Scene, algorithm: Algorithm, seed: u64) -> Planned {
+    let request = PlanRequest {
+        algorithm,
+        seed,
+        first_solution: true,
+        ..PlanRequest::for_scene(scene)
+    };
+    plan_scene(scene, &request, None).unwrap()
 }

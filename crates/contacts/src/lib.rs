@@ -24,7 +24,7 @@ mod error;
 mod linalg;
 mod peg;
 mod quadrature;
-mod root;
+pub mod root;
 mod sampler;
 mod span;
 mod store;

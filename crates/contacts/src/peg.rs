@@ -106,6 +106,18 @@ impl Peg {
         })
     }
 
+    /// The same peg seen from a frame whose origin is `origin` and whose x axis is turned
+    /// by the angle with `(sin, cos)`: a rigid motion, so a checked peg stays valid (no
+    /// check is repeated: this runs on every state of a scene with pegs).
+    pub fn in_frame(&self, origin: Point2<f64>, (sin, cos): (f64, f64)) -> Peg {
+        let mut moved = *self;
+        for p in &mut moved.core[..self.len] {
+            let d = *p - origin;
+            *p = Point2::new(cos * d.x + sin * d.y, cos * d.y - sin * d.x);
+        }
+        moved
+    }
+
     /// The core's corners (one point for a round peg).
     pub fn core(&self) -> &[Point2<f64>] {
         &self.core[..self.len]

@@ -31,41 +31,88 @@ fn guess(center: Point2<f64>, radius: f64, side: ObstacleSide, slope: f64) -> f6
     center.x - side.sign() * radius * slope / (1.0 + slope * slope).sqrt()
 }
 
+/// A random free cubic and a round peg by it: the `index`th case of a test.
+struct Case {
+    length: f64,
+    extensible: bool,
+    delta: f64,
+    phi: f64,
+    /// The free curve's span.
+    span: f64,
+    /// Where along it the peg sits, the curve's point and slope there.
+    x: f64,
+    point: Point2<f64>,
+    slope: f64,
+    radius: f64,
+    side: ObstacleSide,
+}
+
+impl Case {
+    fn draw(rng: &mut Rng, index: usize) -> Case {
+        let length = rng.range(0.5, 2.0);
+        let extensible = index.is_multiple_of(2);
+        let delta = rng.range(-0.3, 0.3) * length;
+        let phi = rng.range(-0.6, 0.6);
+        let curve = free(length, extensible, delta, phi);
+        let span = curve.span();
+        let x = rng.range(0.25, 0.75) * span;
+        let [v, slope, _] = curve.derivatives(x);
+        let radius = rng.range(0.02, 0.2) * length;
+        let side = if index % 4 < 2 {
+            ObstacleSide::Below
+        } else {
+            ObstacleSide::Above
+        };
+        Case {
+            length,
+            extensible,
+            delta,
+            phi,
+            span,
+            x,
+            point: Point2::new(x, v),
+            slope,
+            radius,
+            side,
+        }
+    }
+
+    /// The peg's centre one radius from the curve along its normal, on the peg's side,
+    /// less `depth` (pressed into the curve by that much).
+    fn center(&self, depth: f64) -> Point2<f64> {
+        let normal = Point2::new(-self.slope, 1.0) / self.slope.hypot(1.0);
+        self.point - normal.coords * self.side.sign() * (self.radius - depth)
+    }
+
+    /// The object resting on the peg at `center`.
+    fn rest(
+        &self,
+        center: Point2<f64>,
+    ) -> Result<beamplan_contacts::PegShape, beamplan_contacts::ContactError> {
+        let (c, r, side) = (center, self.radius, self.side);
+        rest_on_peg(
+            Family::Spline,
+            self.length,
+            self.extensible,
+            &Peg::round(c, r),
+            side,
+            self.delta,
+            self.phi,
+            (self.span, guess(c, r, side, self.slope)),
+        )
+    }
+}
+
 #[test]
 fn a_peg_pressed_into_the_free_curve_holds_every_condition() {
     let mut rng = Rng(71);
     let (mut solved, mut clear) = (0, 0);
     for case in 0..400 {
-        let length = rng.range(0.5, 2.0);
-        let extensible = case % 2 == 0;
-        let delta = rng.range(-0.3, 0.3) * length;
-        let phi = rng.range(-0.6, 0.6);
-        let curve = free(length, extensible, delta, phi);
-        let l = curve.span();
-        let x = rng.range(0.25, 0.75) * l;
-        let [v, slope, _] = curve.derivatives(x);
-        let radius = rng.range(0.02, 0.2) * length;
-        let side = if case % 4 < 2 {
-            ObstacleSide::Below
-        } else {
-            ObstacleSide::Above
-        };
-        // The centre one radius from the curve along its normal, on the peg's side, then
-        // pushed into the curve by up to half a radius.
-        let normal = Point2::new(-slope, 1.0) / (1.0 + slope * slope).sqrt();
-        let depth = rng.range(0.0, 0.5) * radius;
-        let center = Point2::new(x, v) - normal.coords * side.sign() * (radius - depth);
-        let peg = Peg::round(center, radius);
-        let Ok(rest) = rest_on_peg(
-            Family::Spline,
-            length,
-            extensible,
-            &peg,
-            side,
-            delta,
-            phi,
-            (l, guess(center, radius, side, slope)),
-        ) else {
+        let k = Case::draw(&mut rng, case);
+        let (length, delta, phi, radius, side) = (k.length, k.delta, k.phi, k.radius, k.side);
+        // Pressed into the curve by up to half a radius.
+        let center = k.center(rng.range(0.0, 0.5) * radius);
+        let Ok(rest) = k.rest(center) else {
             continue;
         };
         solved += 1;
@@ -88,7 +135,7 @@ fn a_peg_pressed_into_the_free_curve_holds_every_condition() {
         let [v_end, d_end, _] = shape.derivatives(shape.span());
         assert!((v_end - delta).abs() <= tol && (d_end - phi.tan()).abs() <= 1e-10);
         assert!(shape.derivatives(0.0)[0].abs() <= tol && shape.derivatives(0.0)[1].abs() <= 1e-10);
-        if !extensible {
+        if !k.extensible {
             assert!((shape.arc_length() - length).abs() <= 1e-9 * length);
         }
         assert!(rest.contact.pushes, "case {case}: a peg pressed in pulls");
@@ -110,33 +157,9 @@ fn a_peg_pressed_into_the_free_curve_holds_every_condition() {
 fn a_peg_touching_the_free_curve_carries_no_load() {
     let mut rng = Rng(72);
     for case in 0..200 {
-        let length = rng.range(0.5, 2.0);
-        let extensible = case % 2 == 0;
-        let (delta, phi) = (rng.range(-0.3, 0.3) * length, rng.range(-0.6, 0.6));
-        let curve = free(length, extensible, delta, phi);
-        let l = curve.span();
-        let x = rng.range(0.25, 0.75) * l;
-        let [v, slope, _] = curve.derivatives(x);
-        let radius = rng.range(0.02, 0.2) * length;
-        let side = if case % 4 < 2 {
-            ObstacleSide::Below
-        } else {
-            ObstacleSide::Above
-        };
-        let normal = Point2::new(-slope, 1.0) / (1.0 + slope * slope).sqrt();
-        let center = Point2::new(x, v) - normal.coords * side.sign() * radius;
-        let peg = Peg::round(center, radius);
-        let rest = rest_on_peg(
-            Family::Spline,
-            length,
-            extensible,
-            &peg,
-            side,
-            delta,
-            phi,
-            (l, guess(center, radius, side, slope)),
-        )
-        .unwrap();
+        let k = Case::draw(&mut rng, case);
+        let (length, l, x) = (k.length, k.span, k.x);
+        let rest = k.rest(k.center(0.0)).unwrap();
         let scale = rest.shape.reaction_scale().max(1.0 / (l * l));
         assert!(
             rest.contact.reaction.abs() <= 1e-9 * scale,

@@ -2,7 +2,7 @@
 //! an independent discretisation of the second variation.
 mod common;
 
-use common::{Rng, moment_residual, second_variation_min_eigenvalue};
+use common::{Rng, moment_residual, planner_like_pose, second_variation_min_eigenvalue};
 use elastica::{
     ElasticaError, HeldSeed, Stability, analytic_held, analytic_held_seed, free_end,
     free_end_from_loads, from_wrench, held, held_from_seed,
@@ -176,14 +176,7 @@ fn held_planner_like_poses() {
     let mut rng = Rng(5);
     let (mut n, mut seeded, mut stable) = (0, 0, 0);
     while n < 1000 {
-        let (x, y, p) = (
-            rng.range(0.5, 0.95),
-            rng.range(-0.3, 0.3),
-            rng.range(-0.8, 0.8),
-        );
-        if x.hypot(y) >= 0.98 {
-            continue;
-        }
+        let (x, y, p) = planner_like_pose(&mut rng, 1.0);
         let Ok(a0) = analytic_held_seed(1.0, x, y, p) else {
             continue;
         };

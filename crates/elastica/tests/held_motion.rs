@@ -3,9 +3,7 @@
 //! against `held` and `stability()`.
 mod common;
 
-use std::time::Instant;
-
-use common::Rng;
+use common::{Rng, planner_like_pose};
 use elastica::{
     ElasticaError, HeldBranch, held, held_checked, held_displacement_bound,
     held_displacement_bound_on, held_on,
@@ -99,24 +97,9 @@ fn jump_size(length: f64, mut a: Pose, mut b: Pose, branch: HeldBranch) -> f64 {
     distance(length, a, b, branch)
 }
 
-/// A planner-like pose scaled by `length`: span in [0.5, 0.95], delta in [-0.3, 0.3],
-/// phi in [-0.8, 0.8], `|(span, delta)| < 0.98`.
-fn pose(rng: &mut Rng, length: f64) -> Pose {
-    loop {
-        let (x, y, p) = (
-            rng.range(0.5, 0.95),
-            rng.range(-0.3, 0.3),
-            rng.range(-0.8, 0.8),
-        );
-        if x.hypot(y) < 0.98 {
-            return (length * x, length * y, p);
-        }
-    }
-}
-
 /// A motion from a planner-like pose by `scale` times the pose range (clamped to it).
 fn motion(rng: &mut Rng, length: f64, scale: f64) -> (Pose, Pose) {
-    let a = pose(rng, length);
+    let a = planner_like_pose(rng, length);
     loop {
         let b = (
             (a.0 + scale * 0.45 * length * rng.range(-1.0, 1.0)).clamp(0.5 * length, 0.95 * length),
@@ -297,42 +280,16 @@ fn phi_zero_motions_stay_on_one_bulge() {
 }
 
 #[test]
-fn a_branch_change_at_phi_zero_is_detected() {
+fn the_old_phi_zero_tie_at_span_0_6_is_one_bulge_and_bounded() {
     // The brief's case (span 0.6, phi 0, delta -0.02 .. 0.02): before the seed's tie-break
     // was made exact, held() bulged down at delta -0.02 and up at 0 and 0.02, and the
-    // bound returned BranchChange on the first half. Whatever held() picks, the verdict
-    // must follow it.
+    // bound returned BranchChange on the first half (a real change: `a_branch_change_is_detected`).
     let poses = [(0.6, -0.02, 0.0), (0.6, 0.0, 0.0), (0.6, 0.02, 0.0)];
-    let up = poses.map(|(x, y, p)| bulges_up(x, y, p));
-    eprintln!("span 0.6, phi 0: bulges up at delta -0.02, 0, 0.02: {up:?}");
-    let verdict = held_displacement_bound(1.0, poses[0], poses[2]);
-    if up[0] != up[1] {
-        assert!(
-            matches!(
-                verdict,
-                Err(ElasticaError::BranchChange {
-                    from: 0.0,
-                    to: 0.5,
-                    ..
-                })
-            ),
-            "{verdict:?}"
-        );
-    } else if up[1] != up[2] {
-        assert!(
-            matches!(
-                verdict,
-                Err(ElasticaError::BranchChange {
-                    from: 0.5,
-                    to: 1.0,
-                    ..
-                })
-            ),
-            "{verdict:?}"
-        );
-    } else {
-        verdict.unwrap();
+    // Now the tie-break is exact: one bulge (up) at all three, and a bound across them.
+    for (x, y, p) in poses {
+        assert!(bulges_up(x, y, p), "({x}, {y}, {p})");
     }
+    held_displacement_bound(1.0, poses[0], poses[2]).unwrap();
 }
 
 #[test]
@@ -376,7 +333,7 @@ fn held_checked_is_held_with_its_screen() {
     let mut rng = Rng(5);
     let mut disagree = 0;
     for _ in 0..1000 {
-        let (x, y, p) = pose(&mut rng, 1.0);
+        let (x, y, p) = planner_like_pose(&mut rng, 1.0);
         let (e, seed) = held(1.0, x, y, p, 64).unwrap();
         let (f, seed2, screened) = held_checked(1.0, x, y, p, 64).unwrap();
         assert_eq!(e, f);
@@ -390,31 +347,6 @@ fn held_checked_is_held_with_its_screen() {
         "screen and stability() disagree on {disagree} poses"
     );
     assert!(held_checked(1.0, 1.0, 0.0, 0.0, 64).is_err());
-}
-
-/// The cost of one bound on a short planner-like sub-interval (printed, not asserted).
-#[test]
-fn held_bound_timing() {
-    let mut rng = Rng(9);
-    let cases: Vec<_> = (0..300).map(|_| motion(&mut rng, 1.0, 0.02)).collect();
-    let mut times = Vec::new();
-    let mut errors = 0;
-    for (a, b) in &cases {
-        let t0 = Instant::now();
-        if held_displacement_bound(1.0, *a, *b).is_err() {
-            errors += 1;
-        }
-        times.push(t0.elapsed().as_secs_f64() * 1e6);
-    }
-    times.sort_by(f64::total_cmp);
-    eprintln!(
-        "held_displacement_bound, short planner-like sub-intervals: median {:.1} us \
-         (p10 {:.1}, p90 {:.1}), errors {errors} / {}",
-        times[times.len() / 2],
-        times[times.len() / 10],
-        times[9 * times.len() / 10],
-        cases.len()
-    );
 }
 
 proptest! {
@@ -431,7 +363,17 @@ proptest! {
                 prop_assert!(b.speed.is_finite() && b.speed >= 0.0);
                 prop_assert!(b.reach.is_finite() && b.reach >= 0.0 && b.reach <= l);
             }
-            Err(err) => prop_assert!(!err.to_string().is_empty()),
+            // Finite inputs and a positive length: never an input error.
+            Err(err) => prop_assert!(
+                !matches!(
+                    err,
+                    ElasticaError::NonFinite { .. }
+                        | ElasticaError::NonPositiveLength(_)
+                        | ElasticaError::TooFewSamples(_)
+                        | ElasticaError::TooManySamples(_)
+                ),
+                "{err}"
+            ),
         }
     }
 }
@@ -468,14 +410,7 @@ fn upper_branch_seeded_newton_on_planner_like_poses() {
     let (mut n, mut analytic, mut stable, mut failed) = (0, 0, 0, 0);
     let mut times = Vec::new();
     while n < 1000 {
-        let (x, y, p) = (
-            rng.range(0.5, 0.95),
-            rng.range(-0.3, 0.3),
-            rng.range(-0.8, 0.8),
-        );
-        if x.hypot(y) >= 0.98 {
-            continue;
-        }
+        let (x, y, p) = planner_like_pose(&mut rng, 1.0);
         n += 1;
         let start = std::time::Instant::now();
         match held_on(1.0, x, y, p, 64, HeldBranch::Upper) {

@@ -86,3 +86,19 @@ pub fn max_distance(a: &[Point2<f64>], b: &[Point2<f64>]) -> f64 {
         .map(|(p, q)| (p - q).norm())
         .fold(0.0, f64::max)
 }
+
+/// A planner-like far-end pose `(span, delta, phi)` of a rod of `length`: span in
+/// [0.5, 0.95], delta in [-0.3, 0.3] (times the length), phi in [-0.8, 0.8], with
+/// `|(span, delta)| < 0.98 length` (drawn again until it is).
+pub fn planner_like_pose(rng: &mut Rng, length: f64) -> (f64, f64, f64) {
+    loop {
+        let (x, y, p) = (
+            rng.range(0.5, 0.95),
+            rng.range(-0.3, 0.3),
+            rng.range(-0.8, 0.8),
+        );
+        if x.hypot(y) < 0.98 {
+            return (length * x, length * y, p);
+        }
+    }
+}
