@@ -238,7 +238,11 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
         description: file.description,
         workspace,
         object,
-        index: ObstacleIndex::new(&obstacles),
+        // The polyline's segments, and the clearance they need.
+        index: ObstacleIndex::new(
+            &obstacles,
+            object.length / object.samples as f64 + 2.0 * object.radius,
+        ),
         precision: 64.0 * f64::EPSILON * magnitude,
         obstacles,
         start,

@@ -3,13 +3,13 @@
 //!
 //! Circles and convex polygons of a few vertices (rectangles among them) are one leaf
 //! each. Other polygons (non-convex, or convex with many vertices) are their boundary
-//! edges in runs of [`EDGES_PER_LEAF`], so a curve near a large polygon looks at the few
-//! edges near it; whether a curve clear of every edge is inside such a polygon is decided
+//! edges in runs of up to [`EDGES_PER_LEAF`] whose box stays tight (long edges at an
+//! angle get a leaf each), so a curve near a large polygon looks at the few edges near it; whether a curve clear of every edge is inside such a polygon is decided
 //! by casting a ray from one of its points through the same hierarchy. Building is
 //! `O(n log n)` in the vertex count.
 
 use nalgebra::Vector2;
-use parry2d_f64::bounding_volume::Aabb;
+use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use super::{Obstacle, ObstacleKind};
@@ -18,7 +18,10 @@ use crate::geometry::{
     segments_touch,
 };
 
-/// Boundary edges per leaf of a large polygon.
+/// Most boundary edges per leaf of a large polygon. A run of edges takes the next one
+/// while its box, grown by the query scale, covers no more area than the run's and the
+/// edge's grown boxes apart: a leaf that a segment meets without coming near any of its
+/// edges is wasted work.
 pub const EDGES_PER_LEAF: usize = 4;
 /// Convex polygons with more vertices than this are checked edge by edge.
 const CONVEX_LEAF_VERTICES: usize = 8;
@@ -72,8 +75,9 @@ pub struct ObstacleIndex {
 }
 
 impl ObstacleIndex {
-    /// The index of every obstacle but the contact pegs.
-    pub fn new(obstacles: &[Obstacle]) -> ObstacleIndex {
+    /// The index of every obstacle but the contact pegs, for queries by segments of about
+    /// `scale` (their length plus the clearance they need) from edges.
+    pub fn new(obstacles: &[Obstacle], scale: f64) -> ObstacleIndex {
         let mut leaves = Vec::new();
         let mut polygons = Vec::new();
         // Contact pegs are the shape model's (an object resting on one touches it).
@@ -107,9 +111,20 @@ impl ObstacleIndex {
             }
             let n = vertices.len();
             let polygon = polygons.len();
-            for first in (0..n).step_by(EDGES_PER_LEAF) {
-                let count = EDGES_PER_LEAF.min(n - first);
-                let aabb = Aabb::from_points((first..=first + count).map(|i| vertices[i % n]));
+            let edge_box = |i: usize| Aabb::from_points([vertices[i], vertices[(i + 1) % n]]);
+            let grown = |b: &Aabb| (b.maxs.x - b.mins.x + scale) * (b.maxs.y - b.mins.y + scale);
+            let mut first = 0;
+            while first < n {
+                let mut aabb = edge_box(first);
+                let mut count = 1;
+                while count < EDGES_PER_LEAF && first + count < n {
+                    let edge = edge_box(first + count);
+                    let merged = aabb.merged(&edge);
+                    if grown(&merged) > grown(&aabb) + grown(&edge) {
+                        break;
+                    }
+                    (aabb, count) = (merged, count + 1);
+                }
                 leaves.push(Leaf {
                     obstacle: index,
                     aabb,
@@ -119,6 +134,7 @@ impl ObstacleIndex {
                         count,
                     },
                 });
+                first += count;
             }
             polygons.push(EdgePolygon {
                 obstacle: index,

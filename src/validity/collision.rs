@@ -20,6 +20,8 @@ pub struct Collider<'s> {
     chunks: Vec<Aabb>,
     /// Leaves near the curve, by box distance.
     candidates: Vec<(f64, usize)>,
+    /// Chunks near a leaf, by box distance.
+    order: Vec<(f64, usize)>,
 }
 
 impl<'s> Collider<'s> {
@@ -29,6 +31,7 @@ impl<'s> Collider<'s> {
             index: &scene.index,
             chunks: Vec::new(),
             candidates: Vec::new(),
+            order: Vec::new(),
         }
     }
 
@@ -41,16 +44,7 @@ impl<'s> Collider<'s> {
         required: f64,
         cutoff: f64,
     ) -> Result<f64, Invalidity> {
-        self.chunks.clear();
-        let last = world.len() - 1;
-        for first in (0..last).step_by(CHUNK) {
-            let end = (first + CHUNK).min(last);
-            self.chunks
-                .push(Aabb::from_points(world[first..=end].iter().copied()));
-        }
-        let curve = self.chunks[1..]
-            .iter()
-            .fold(self.chunks[0], |all, chunk| all.merged(chunk));
+        let curve = self.boxes(world);
         let margin = bounds_margin(&self.workspace, &curve, required)?.min(cutoff);
         if let Some(obstacle) = self.index.polygon_containing(&world[0]) {
             return Err(Invalidity::Collision {
@@ -62,9 +56,10 @@ impl<'s> Collider<'s> {
         let query = curve.loosened(required + margin);
         if margin <= 0.0 {
             // A plain state check: any order will do, and the first collision ends it.
-            return self
-                .first_collision(world, &query, required)
-                .map(|()| margin);
+            return match self.first_collision(world, &query, required) {
+                None => Ok(margin),
+                Some(leaf) => Err(self.collision(world, leaf, required)),
+            };
         }
         // A margin query: nearest boxes first, so that the margin shrinks early and the
         // farther leaves are skipped.
@@ -82,32 +77,54 @@ impl<'s> Collider<'s> {
         result
     }
 
-    /// `Err` with the first collision found among the leaves meeting `query`: a segment
-    /// within `required` of a leaf (reported with the curve's clearance to that leaf).
-    fn first_collision(
-        &self,
-        world: &[Point],
-        query: &Aabb,
-        required: f64,
-    ) -> Result<(), Invalidity> {
-        for leaf in self.index.leaves_meeting(query) {
-            let leaf = self.index.leaf(leaf);
-            let hit = self
-                .segments_near(world, &leaf.aabb, required)
-                .any(|(a, b)| leaf.within(self.index, a, b, required));
-            if hit {
-                let clearance = self
-                    .segments_near(world, &leaf.aabb, required)
-                    .map(|(a, b)| leaf.distance_to_segment(self.index, a, b))
-                    .fold(f64::INFINITY, f64::min);
-                return Err(Invalidity::Collision {
-                    obstacle: leaf.obstacle,
-                    clearance,
-                    required,
-                });
-            }
+    /// Boxes the polyline `world` in chunks of [`CHUNK`] segments; the box of all of it.
+    fn boxes(&mut self, world: &[Point]) -> Aabb {
+        self.chunks.clear();
+        let last = world.len() - 1;
+        for first in (0..last).step_by(CHUNK) {
+            let end = (first + CHUNK).min(last);
+            self.chunks
+                .push(Aabb::from_points(world[first..=end].iter().copied()));
         }
-        Ok(())
+        self.chunks[1..]
+            .iter()
+            .fold(self.chunks[0], |all, chunk| all.merged(chunk))
+    }
+
+    /// Whether the polyline `world` keeps clearance > `required` from the bounds and the
+    /// obstacles: [`Collider::margin`] with no cutoff, without measuring the clearance of
+    /// a collision (the searches only need to know that there is one).
+    pub fn clear(&mut self, world: &[Point], required: f64) -> bool {
+        let curve = self.boxes(world);
+        bounds_margin(&self.workspace, &curve, required).is_ok()
+            && self.index.polygon_containing(&world[0]).is_none()
+            && self
+                .first_collision(world, &curve.loosened(required), required)
+                .is_none()
+    }
+
+    /// The first leaf found among those meeting `query` that a segment comes within
+    /// `required` of.
+    fn first_collision(&self, world: &[Point], query: &Aabb, required: f64) -> Option<usize> {
+        self.index.leaves_meeting(query).find(|&leaf| {
+            let leaf = self.index.leaf(leaf);
+            self.segments_near(world, &leaf.aabb, required)
+                .any(|(a, b)| leaf.within(self.index, a, b, required))
+        })
+    }
+
+    /// The collision with `leaf`, with the curve's clearance to it.
+    fn collision(&self, world: &[Point], leaf: usize, required: f64) -> Invalidity {
+        let leaf = self.index.leaf(leaf);
+        let clearance = self
+            .segments_near(world, &leaf.aabb, required)
+            .map(|(a, b)| leaf.distance_to_segment(self.index, a, b))
+            .fold(f64::INFINITY, f64::min);
+        Invalidity::Collision {
+            obstacle: leaf.obstacle,
+            clearance,
+            required,
+        }
     }
 
     /// The segments of `world` whose boxes come within `distance` of `bounds`.
@@ -131,13 +148,15 @@ impl<'s> Collider<'s> {
     /// The margin left by the `leaves`, given as (a lower bound on their squared distance
     /// from the curve, leaf) in increasing order of the bound.
     fn margin_among(
-        &self,
+        &mut self,
         world: &[Point],
         leaves: impl Iterator<Item = (f64, usize)>,
         required: f64,
         mut margin: f64,
     ) -> Result<f64, Invalidity> {
         let last = world.len() - 1;
+        let mut order = std::mem::take(&mut self.order);
+        let mut result = Ok(());
         for (gap_sq, leaf) in leaves {
             // This leaf and every later one are too far to matter.
             if gap_sq > (required + margin).powi(2) {
@@ -145,13 +164,25 @@ impl<'s> Collider<'s> {
             }
             let leaf = self.index.leaf(leaf);
             let bounds = &leaf.aabb;
-            let near = bounds.loosened(required + margin);
+            // Nearest chunks first, so that the closest distance found shrinks early and
+            // the rest of the curve is passed over on box distances alone.
+            order.clear();
+            order.extend(
+                self.chunks
+                    .iter()
+                    .map(|chunk| box_gap_sq(&chunk.mins, &chunk.maxs, bounds))
+                    .enumerate()
+                    .filter(|&(_, gap)| gap <= (required + margin).powi(2))
+                    .map(|(c, gap)| (gap, c)),
+            );
+            order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let mut closest = f64::INFINITY;
-            for (c, chunk) in self.chunks.iter().enumerate() {
+            for &(gap, c) in &order {
                 // Parts of the curve farther than what could lower the margin, or than the
                 // closest so far, cannot change the outcome.
-                if !chunk.intersects(&near) {
-                    continue;
+                let reach = closest.min(required + margin).powi(2);
+                if gap > reach {
+                    break;
                 }
                 let first = c * CHUNK;
                 for i in first..(first + CHUNK).min(last) {
@@ -165,15 +196,17 @@ impl<'s> Collider<'s> {
                 }
             }
             if closest <= required {
-                return Err(Invalidity::Collision {
+                result = Err(Invalidity::Collision {
                     obstacle: leaf.obstacle,
                     clearance: closest,
                     required,
                 });
+                break;
             }
             margin = margin.min(closest - required);
         }
-        Ok(margin)
+        self.order = order;
+        result.map(|()| margin)
     }
 }
 

@@ -88,7 +88,7 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
         let Ok(required) = self.place(b, &mut pool[1]) else {
             return false;
         };
-        if self.collider.margin(&pool[1], required, 0.0).is_err() {
+        if !self.collider.clear(&pool[1], required) {
             return false;
         }
         // Placing `a` (a shape, counted as a state) gives the displacements to measure.
@@ -201,8 +201,7 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
             return false;
         }
         self.place(q, out)
-            .and_then(|required| self.collider.margin(out, required, 0.0))
-            .is_ok()
+            .is_ok_and(|required| self.collider.clear(out, required))
     }
 
     /// Whether the motion `a -> b` (`a` valid) is certified valid: the discrete check first,
@@ -254,6 +253,10 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
         }
         let budget = 8 * (whole / self.resolution).ceil() as u64 + 64;
         let mut least = f64::INFINITY;
+        // The margin is 1-Lipschitz in displacement, and each step moves the curve less than
+        // the margin it started from: the next margin is below twice it, so looking farther
+        // than that finds nothing.
+        let mut farthest = f64::INFINITY;
         let mut t = 0.0;
         loop {
             let states = self.counts.states - before;
@@ -271,9 +274,10 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
             // Clearance beyond the rest of the motion's travel is not needed, but is looked
             // for up to the resolution, so that the least margin reported means something.
             let margin = self
-                .margin(&q, rest.max(self.resolution))
+                .margin(&q, rest.min(farthest).max(self.resolution))
                 .map_err(|why| Uncertified::Invalid { t, why })?;
             least = least.min(margin);
+            farthest = 2.0 * margin * (1.0 + 1e-9);
             // A hair under the margin, so that the clearance stays strictly above.
             let allowed = margin * (1.0 - 1e-9);
             if rest <= allowed {
