@@ -41,7 +41,7 @@ fn check_in_turn(b: &mut Bencher, checker: &mut ValidityChecker, queries: &[Conf
     let mut i = 0;
     b.iter(|| {
         i += 1;
-        black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
+        black_box(checker.is_valid(&queries[i % queries.len()]))
     })
 }
 
@@ -99,22 +99,38 @@ fn motion_check(c: &mut Criterion) {
     group.finish();
 }
 
-/// A state check on the curved slot cut into a 168-vertex non-convex polygon (states
-/// drawn near the slot, a mix of valid and invalid).
-fn curved_slot(c: &mut Criterion) {
-    let scene = Scene::load(Path::new("scenes/untuned/p-curved-slot.toml")).unwrap();
-    let space = scene.space();
-    let mut rng = ChaCha8Rng::seed_from_u64(3);
-    let queries: Vec<Config> = (0..512)
-        .map(|_| {
-            let q = space.sample(&mut rng);
-            space.interpolate(&scene.goal, &q, rng.random_range(0.0..0.3))
-        })
-        .collect();
-    let mut checker = ValidityChecker::new(&scene).unwrap();
-    c.bench_function("validity/state_curved_slot", |b| {
-        check_in_turn(b, &mut checker, &queries)
-    });
+/// A state check on the curved slot cut into a 168-vertex non-convex polygon, and in the
+/// 8-vertex U of nonconvex-trap (long edges: a leaf each), with states drawn near the
+/// goal (a mix of valid and invalid); on the slot also `check_state`, which measures the
+/// clearance of a collision to report it.
+fn non_convex_polygons(c: &mut Criterion) {
+    for (name, file) in [
+        ("curved_slot", "scenes/untuned/p-curved-slot.toml"),
+        ("nonconvex_trap", "scenes/nonconvex-trap.toml"),
+    ] {
+        let scene = Scene::load(Path::new(file)).unwrap();
+        let space = scene.space();
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let queries: Vec<Config> = (0..512)
+            .map(|_| {
+                let q = space.sample(&mut rng);
+                space.interpolate(&scene.goal, &q, rng.random_range(0.0..0.3))
+            })
+            .collect();
+        let mut checker = ValidityChecker::new(&scene).unwrap();
+        c.bench_function(&format!("validity/state_{name}"), |b| {
+            check_in_turn(b, &mut checker, &queries)
+        });
+        if name == "curved_slot" {
+            let mut i = 0;
+            c.bench_function("validity/state_curved_slot_reported", |b| {
+                b.iter(|| {
+                    i += 1;
+                    black_box(checker.check_state(&queries[i % queries.len()]).is_ok())
+                })
+            });
+        }
+    }
 }
 
 /// A state check with the elastica (hook-peg: its shape solve, 64 samples, the scene's
@@ -194,7 +210,7 @@ criterion_group!(
     benches,
     state_check,
     motion_check,
-    curved_slot,
+    non_convex_polygons,
     elastica_state,
     held_state,
     contact_state,

@@ -238,7 +238,7 @@ fn parry_distance(obstacle: &beamplan::scene::Obstacle, a: &Point, b: &Point) ->
 /// The checker's margin of straight two-point objects (segments) and of curves agrees with
 /// parry2d's distance queries, for circles, rotated rectangles, small convex polygons, a
 /// C, a comb with collinear vertices, a star, and many-vertex convex and non-convex
-/// polygons (checked edge by edge).
+/// polygons (checked edge by edge); the planners' plain check (`is_valid`) agrees with it.
 #[test]
 fn margins_match_parry_distances() {
     use beamplan::model::ShapeModel;
@@ -275,6 +275,11 @@ fn margins_match_parry_distances() {
             if samples == 2 {
                 (q.delta, q.phi) = (0.0, 0.0);
             }
+            assert_eq!(
+                checker.is_valid(&q),
+                checker.margin(&q, 10.0).is_ok(),
+                "{q:?}"
+            );
             let sampled = model.sample_into(&q, &mut local).unwrap();
             let frame = q.theta.sin_cos();
             let world: Vec<Point> = local

@@ -41,6 +41,9 @@ impl<V: Validity> Validity for Certifying<'_, V> {
     fn check_state(&mut self, q: &Config) -> Result<(), Invalidity> {
         self.0.check_state(q)
     }
+    fn is_valid(&mut self, q: &Config) -> bool {
+        self.0.is_valid(q)
+    }
     fn check_motion(&mut self, a: &Config, b: &Config) -> bool {
         self.0.check_certified(a, b)
     }

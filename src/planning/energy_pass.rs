@@ -64,7 +64,7 @@ pub fn lower_energy(
                         phi: lattice(j, phi),
                         ..*own
                     };
-                    if validity.check_state(&q).is_ok() {
+                    if validity.is_valid(&q) {
                         layer.push(candidate(q));
                     }
                 }

@@ -121,7 +121,7 @@ impl Planner for Prm {
             iteration += 1;
             query.observe(|o| o.iteration(iteration));
             let q = query.sample();
-            if query.validity.check_state(&q).is_ok() {
+            if query.validity.is_valid(&q) {
                 self.insert(query, q);
             }
         };

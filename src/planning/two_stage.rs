@@ -158,7 +158,7 @@ impl TwoStage {
                     ..to
                 };
                 if via != from
-                    && query.validity.check_state(&via).is_ok()
+                    && query.validity.is_valid(&via)
                     && query.validity.check_motion(&from, &via)
                     && query.validity.check_motion(&via, &there)
                 {

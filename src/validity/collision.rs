@@ -83,8 +83,16 @@ impl<'s> Collider<'s> {
         let last = world.len() - 1;
         for first in (0..last).step_by(CHUNK) {
             let end = (first + CHUNK).min(last);
-            self.chunks
-                .push(Aabb::from_points(world[first..=end].iter().copied()));
+            let (mut low, mut high) = (world[first], world[first]);
+            // Comparisons rather than `f64::min`, whose NaN rule costs several instructions
+            // each (the points are finite).
+            for p in &world[first + 1..=end] {
+                low.x = if p.x < low.x { p.x } else { low.x };
+                low.y = if p.y < low.y { p.y } else { low.y };
+                high.x = if p.x > high.x { p.x } else { high.x };
+                high.y = if p.y > high.y { p.y } else { high.y };
+            }
+            self.chunks.push(Aabb::new(low, high));
         }
         self.chunks[1..]
             .iter()

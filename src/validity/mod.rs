@@ -57,6 +57,9 @@ pub struct CheckCounts {
 /// State and motion validity ("the local planner"), as the planners see it.
 pub trait Validity {
     fn check_state(&mut self, q: &Config) -> Result<(), Invalidity>;
+    /// Whether the state is valid: [`Validity::check_state`] without finding out why not
+    /// (cheaper for invalid states).
+    fn is_valid(&mut self, q: &Config) -> bool;
     /// Whether the motion from a valid `a` to `b` is valid, by the search's motion check.
     fn check_motion(&mut self, a: &Config, b: &Config) -> bool;
     /// Certifies the motion from a valid `a` to `b`: the whole continuous curve keeps
@@ -158,6 +161,17 @@ impl<'s, M: ShapeModel> ValidityChecker<'s, M> {
         self.margin(q, 0.0).map(|_| ())
     }
 
+    /// Whether the state's curve keeps clearance > radius (what [`ValidityChecker::check_state`]
+    /// says, without measuring the clearance of a collision).
+    pub fn is_valid(&mut self, q: &Config) -> bool {
+        let mut world = std::mem::take(&mut self.world);
+        let valid = self
+            .place(q, &mut world)
+            .is_ok_and(|required| self.collider.clear(&world, required));
+        self.world = world;
+        valid
+    }
+
     /// The state's clearance margin: clearance of the continuous curve minus the radius,
     /// capped at `cutoff` (farther obstacles are not looked at). `Err` when it is not
     /// positive.
@@ -185,6 +199,9 @@ impl<'s, M: ShapeModel> ValidityChecker<'s, M> {
 impl<M: ShapeModel> Validity for ValidityChecker<'_, M> {
     fn check_state(&mut self, q: &Config) -> Result<(), Invalidity> {
         ValidityChecker::check_state(self, q)
+    }
+    fn is_valid(&mut self, q: &Config) -> bool {
+        ValidityChecker::is_valid(self, q)
     }
     fn check_motion(&mut self, a: &Config, b: &Config) -> bool {
         self.counts.motions += 1;

@@ -48,10 +48,12 @@ pub enum Uncertified {
 
 /// Largest displacement between matching points of two placed polylines.
 fn displacement(a: &[Point], b: &[Point]) -> f64 {
+    // A comparison rather than `f64::max`, whose NaN rule costs several instructions (the
+    // points are finite).
     a.iter()
         .zip(b)
         .map(|(p, q)| (p - q).norm_squared())
-        .fold(0.0, f64::max)
+        .fold(0.0, |most, d| if d > most { d } else { most })
         .sqrt()
 }
 
