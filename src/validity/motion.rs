@@ -57,6 +57,15 @@ fn displacement(a: &[Point], b: &[Point]) -> f64 {
         .sqrt()
 }
 
+/// Whether no matching points of two placed polylines are more than `limit` apart (as
+/// [`displacement`] `<= limit`, and cheaper: the comparisons do not wait on each other).
+fn within(a: &[Point], b: &[Point], limit: f64) -> bool {
+    let limit_sq = limit * limit;
+    a.iter()
+        .zip(b)
+        .all(|(p, q)| (p - q).norm_squared() <= limit_sq)
+}
+
 impl<M: ShapeModel> ValidityChecker<'_, M> {
     /// An upper bound on how far any point of the continuous curve moves along the motion
     /// `a -> b` (or along any part of a motion: `a` and `b` are then the part's ends).
@@ -181,7 +190,7 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
         (tb, sb): (f64, usize),
         depth: u32,
     ) -> bool {
-        if displacement(&pool[sa], &pool[sb]) <= self.resolution {
+        if within(&pool[sa], &pool[sb], self.resolution) {
             return true;
         }
         if depth >= MAX_REFINEMENTS {
