@@ -230,7 +230,28 @@ fn solve_span(
     phi: f64,
     slope: f64,
 ) -> Result<(f64, usize), ShapeError> {
-    let mut span = small_slope_span(model, length, delta, slope)
+    let tabulated = span_table(model).guess(delta / length, phi);
+    solve_span_from(
+        model,
+        length,
+        delta,
+        phi,
+        slope,
+        tabulated.map(|s| s * length),
+    )
+}
+
+/// [`solve_span`] from `guess`, if any, else from the small-slope span.
+fn solve_span_from(
+    model: BeamModel,
+    length: f64,
+    delta: f64,
+    phi: f64,
+    slope: f64,
+    guess: Option<f64>,
+) -> Result<(f64, usize), ShapeError> {
+    let mut span = guess
+        .or_else(|| small_slope_span(model, length, delta, slope))
         .filter(|&s| s > 0.0 && s <= length)
         .unwrap_or(length);
     let mut residual = f64::INFINITY;
@@ -283,6 +304,86 @@ fn solve_span(
         }
     }
     Ok((span, level))
+}
+
+/// Spans of the object of unit length (the span scales with the length) on a grid of
+/// `(delta, phi)`, so that the span solve starts within about 1e-6 of the root (where
+/// planners work): the one-panel rule then needs one Newton step instead of two, before
+/// the rule the shape needs finishes as before.
+struct SpanTable {
+    /// `spans[i * PHI_NODES + j]` at `delta = -DELTA_EDGE + i h`, `phi = -PHI_EDGE + j h`.
+    spans: Vec<f64>,
+}
+
+/// Grid spacing of [`SpanTable`] in `delta / length` and in `phi` (radians).
+const TABLE_STEP: f64 = 0.02;
+/// The table's guess is used for `|delta| <= 0.9 length` (45 steps) and `|phi| <= 1.3`
+/// (65 steps); its grid reaches two steps beyond, for the interpolation's neighbours.
+const DELTA_STEPS: usize = 45;
+const PHI_STEPS: usize = 65;
+const TABLE_DELTA: f64 = DELTA_STEPS as f64 * TABLE_STEP;
+const TABLE_PHI: f64 = PHI_STEPS as f64 * TABLE_STEP;
+const DELTA_EDGE: f64 = (DELTA_STEPS + 2) as f64 * TABLE_STEP;
+const PHI_EDGE: f64 = (PHI_STEPS + 2) as f64 * TABLE_STEP;
+const DELTA_NODES: usize = 2 * DELTA_STEPS + 5;
+const PHI_NODES: usize = 2 * PHI_STEPS + 5;
+
+impl SpanTable {
+    fn new(model: BeamModel) -> SpanTable {
+        let spans = (0..DELTA_NODES * PHI_NODES)
+            .map(|k| {
+                let delta = -DELTA_EDGE + (k / PHI_NODES) as f64 * TABLE_STEP;
+                let phi = -PHI_EDGE + (k % PHI_NODES) as f64 * TABLE_STEP;
+                solve_span_from(model, 1.0, delta, phi, phi.tan(), None)
+                    .map_or(f64::NAN, |(span, _)| span)
+            })
+            .collect();
+        SpanTable { spans }
+    }
+
+    /// The span of the unit-length object at `(delta, phi)` by cubic interpolation in
+    /// both (relative error below 5e-7 for `|delta| <= 0.6`, `|phi| <= 1.1`, 3e-5 at the
+    /// table's corners); `None` outside the table.
+    fn guess(&self, delta: f64, phi: f64) -> Option<f64> {
+        if !(delta.abs() <= TABLE_DELTA && phi.abs() <= TABLE_PHI) {
+            return None;
+        }
+        let (u, v) = (
+            (delta + DELTA_EDGE) / TABLE_STEP,
+            (phi + PHI_EDGE) / TABLE_STEP,
+        );
+        let (i, j) = (u.floor() as usize, v.floor() as usize);
+        let (wu, wv) = (cubic_weights(u - i as f64), cubic_weights(v - j as f64));
+        let mut span = 0.0;
+        for (a, wa) in wu.iter().enumerate() {
+            let row = &self.spans[(i + a - 1) * PHI_NODES + j - 1..][..4];
+            span += wa * (row[0] * wv[0] + row[1] * wv[1] + row[2] * wv[2] + row[3] * wv[3]);
+        }
+        Some(span).filter(|s| s.is_finite())
+    }
+}
+
+/// Lagrange weights of the nodes at -1, 0, 1, 2 for the point `t` (in `[0, 1]`).
+fn cubic_weights(t: f64) -> [f64; 4] {
+    let (a, b, c, d) = (t + 1.0, t, t - 1.0, t - 2.0);
+    [
+        -b * c * d / 6.0,
+        a * c * d / 2.0,
+        -a * b * d / 2.0,
+        a * b * c / 6.0,
+    ]
+}
+
+/// The model's span table, built at first use (about 12 000 span solves).
+fn span_table(model: BeamModel) -> &'static SpanTable {
+    static KOH_LIU: std::sync::LazyLock<SpanTable> =
+        std::sync::LazyLock::new(|| SpanTable::new(BeamModel::KohLiu));
+    static CUBIC: std::sync::LazyLock<SpanTable> =
+        std::sync::LazyLock::new(|| SpanTable::new(BeamModel::Cubic));
+    match model {
+        BeamModel::KohLiu => &KOH_LIU,
+        BeamModel::Cubic => &CUBIC,
+    }
 }
 
 /// One shape: the graph `y = v(x)` on `[0, span]` in the local frame.
@@ -451,6 +552,44 @@ impl Shape {
 mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
+
+    /// The table's guess is within 1e-6 of the span (relative) where planners work, 1e-4
+    /// over its whole domain, and the span solved from it is the span solved without it,
+    /// to rounding (the arc length
+    /// at its rounding floor leaves the span `1 / (d arc / dL) <= L / (length - |delta|)`
+    /// times as uncertain).
+    #[test]
+    fn the_span_table_guesses_within_1e_6_and_changes_no_span() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        for (model, (most_delta, most_phi, bound)) in [BeamModel::KohLiu, BeamModel::Cubic]
+            .into_iter()
+            .flat_map(|m| [(m, (0.6, 1.1, 1e-6)), (m, (TABLE_DELTA, TABLE_PHI, 1e-4))])
+        {
+            let (mut worst, mut worst_at) = (0.0_f64, (0.0, 0.0));
+            for _ in 0..20_000 {
+                let delta = rng.random_range(-most_delta..=most_delta);
+                let phi = rng.random_range(-most_phi..=most_phi);
+                let (exact, _) = solve_span_from(model, 1.0, delta, phi, phi.tan(), None).unwrap();
+                let guess = span_table(model).guess(delta, phi).unwrap();
+                let error = (guess - exact).abs() / exact;
+                if error > worst {
+                    (worst, worst_at) = (error, (delta, phi));
+                }
+                let (solved, _) = solve_span(model, 1.0, delta, phi, phi.tan()).unwrap();
+                assert!(
+                    (solved - exact).abs() <= 16.0 * f64::EPSILON * exact / (1.0 - delta.abs()),
+                    "{model}: {delta} {phi}: {solved} against {exact}"
+                );
+            }
+            assert!(
+                worst < bound,
+                "{model}: guess off by {worst:e} at {worst_at:?}"
+            );
+            println!("{model}: the guess is off by at most {worst:e} (at {worst_at:?})");
+        }
+        assert!(span_table(BeamModel::KohLiu).guess(0.95, 0.0).is_none());
+        assert!(span_table(BeamModel::KohLiu).guess(0.0, -1.4).is_none());
+    }
 
     /// The SIMD span-solve loop gives the scalar loop's sums bit for bit, on every rule.
     #[test]
