@@ -31,6 +31,9 @@ pub struct Beam {
 }
 
 impl Beam {
+    /// Behavior: the first inextensible beam of a model in a process builds that model's
+    /// table of starting spans (about 7 ms).
+    ///
     /// # Errors
     /// [`ShapeError::NonFinite`], [`ShapeError::NonPositiveLength`] or
     /// [`ShapeError::OutOfScale`] (outside `[1e-100, 1e100]`) for an unusable `length`.
@@ -41,6 +44,11 @@ impl Beam {
         }
         if !(MIN_SCALE..=MAX_SCALE).contains(&length) {
             return Err(ShapeError::OutOfScale { size: length });
+        }
+        if !extensible {
+            // Built here, with the object (about 7 ms, once per process and model), rather
+            // than by the first shape a search asks for.
+            span_table(model);
         }
         Ok(Beam {
             model,
@@ -374,7 +382,8 @@ fn cubic_weights(t: f64) -> [f64; 4] {
     ]
 }
 
-/// The model's span table, built at first use (about 12 000 span solves).
+/// The model's span table, built at first use (about 12 800 span solves, 7 ms: the first
+/// inextensible [`Beam`] of the model builds it).
 fn span_table(model: BeamModel) -> &'static SpanTable {
     static KOH_LIU: std::sync::LazyLock<SpanTable> =
         std::sync::LazyLock::new(|| SpanTable::new(BeamModel::KohLiu));
