@@ -564,9 +564,8 @@ mod tests {
 
     /// The table's guess is within 1e-6 of the span (relative) where planners work, 1e-4
     /// over its whole domain, and the span solved from it is the span solved without it,
-    /// to rounding (the arc length
-    /// at its rounding floor leaves the span `1 / (d arc / dL) <= L / (length - |delta|)`
-    /// times as uncertain).
+    /// to rounding (the arc length at its rounding floor leaves the span
+    /// `1 / (d arc / dL) <= L / (length - |delta|)` times as uncertain).
     #[test]
     fn the_span_table_guesses_within_1e_6_and_changes_no_span() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);

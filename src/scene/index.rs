@@ -4,8 +4,9 @@
 //! Circles and convex polygons of a few vertices (rectangles among them) are one leaf
 //! each. Other polygons (non-convex, or convex with many vertices) are their boundary
 //! edges in runs of up to [`EDGES_PER_LEAF`] whose box stays tight (long edges at an
-//! angle get a leaf each), so a curve near a large polygon looks at the few edges near it; whether a curve clear of every edge is inside such a polygon is decided
-//! by casting a ray from one of its points through the same hierarchy. Building is
+//! angle get a leaf each), so a curve near a large polygon looks at the few edges near
+//! it; whether a curve clear of every edge is inside such a polygon is decided by
+//! casting a ray from one of its points through the same hierarchy. Building is
 //! `O(n log n)` in the vertex count.
 
 use nalgebra::Vector2;
