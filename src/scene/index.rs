@@ -299,12 +299,24 @@ impl Leaf {
                 let (low, high) = (a.inf(b), a.sup(b));
                 (first..first + count).any(|i| {
                     let (p, q) = (&v[i], &v[(i + 1) % n]);
-                    // The edge's box against the segment's, grown by `d`.
-                    p.x.min(q.x) <= high.x + d
+                    // The edge's box against the segment's, grown by `d`...
+                    if !(p.x.min(q.x) <= high.x + d
                         && p.x.max(q.x) >= low.x - d
                         && p.y.min(q.y) <= high.y + d
-                        && p.y.max(q.y) >= low.y - d
-                        && segment_segment_distance_sq(a, b, p, q) <= d * d
+                        && p.y.max(q.y) >= low.y - d)
+                    {
+                        return false;
+                    }
+                    // ... then the edge's line: a segment wholly on one side of it, farther
+                    // than `d`, is farther than `d` from the edge (a long edge at an angle
+                    // has a large box).
+                    let e = q - p;
+                    let (side_a, side_b) = (e.perp(&(a - p)), e.perp(&(b - p)));
+                    let far = d * d * e.norm_squared();
+                    if side_a * side_b > 0.0 && side_a * side_a > far && side_b * side_b > far {
+                        return false;
+                    }
+                    segment_segment_distance_sq(a, b, p, q) <= d * d
                 })
             }
         }
