@@ -30,6 +30,20 @@ fn parse(text: &str) -> Result<Scene, String> {
     Scene::parse(Path::new("edited.toml"), text).map_err(|e| e.to_string())
 }
 
+/// Asserts that `text` with its contact pegs made ordinary obstacles has its goal in
+/// collision with obstacle `obstacle` (the goal needs the contact).
+fn assert_goal_collides_without_contact(text: &str, obstacle: usize) {
+    let rigid = parse(&text.replace("\ncontact = true", "\n")).unwrap();
+    let why = ValidityChecker::new(&rigid)
+        .unwrap()
+        .check_state(&rigid.goal)
+        .unwrap_err();
+    assert!(
+        matches!(why, Invalidity::Collision { obstacle: o, .. } if o == obstacle),
+        "{why}"
+    );
+}
+
 fn pose(x: f64, y: f64) -> Config {
     Config::from_array([x, y, 0.0, 0.0, 0.0])
 }
@@ -52,15 +66,7 @@ fn the_draped_goal_exists_only_resting_on_the_peg() {
             .is_ok()
     );
     // The same scene with the peg an ordinary obstacle: the goal's free cable cuts into it.
-    let rigid = parse(&drape_text(|t| t.replace("\ncontact = true", "\n"))).unwrap();
-    let why = ValidityChecker::new(&rigid)
-        .unwrap()
-        .check_state(&rigid.goal)
-        .unwrap_err();
-    assert!(
-        matches!(why, Invalidity::Collision { obstacle: 2, .. }),
-        "{why}"
-    );
+    assert_goal_collides_without_contact(&drape_text(|t| t), 2);
 }
 
 #[test]
@@ -361,15 +367,7 @@ fn the_block_rest_goal_lies_on_the_blocks_top_face_only_through_contact() {
         "{p:?}"
     );
     let text = std::fs::read_to_string("scenes/block-rest.toml").unwrap();
-    let rigid = parse(&text.replace("\ncontact = true", "\n")).unwrap();
-    let why = ValidityChecker::new(&rigid)
-        .unwrap()
-        .check_state(&rigid.goal)
-        .unwrap_err();
-    assert!(
-        matches!(why, Invalidity::Collision { obstacle: 1, .. }),
-        "{why}"
-    );
+    assert_goal_collides_without_contact(&text, 1);
 }
 
 /// Pins a fixed bug found in review: a block reaching past the free end (a table under a

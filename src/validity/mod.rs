@@ -165,11 +165,15 @@ impl<'s, M: ShapeModel> ValidityChecker<'s, M> {
     /// says, without measuring the clearance of a collision).
     pub fn is_valid(&mut self, q: &Config) -> bool {
         let mut world = std::mem::take(&mut self.world);
-        let valid = self
-            .place(q, &mut world)
-            .is_ok_and(|required| self.collider.clear(&world, required));
+        let valid = self.clear_into(q, &mut world);
         self.world = world;
         valid
+    }
+
+    /// [`ValidityChecker::is_valid`], leaving the state's placed points in `world`.
+    fn clear_into(&mut self, q: &Config, world: &mut Vec<Point>) -> bool {
+        self.place(q, world)
+            .is_ok_and(|required| self.collider.clear(world, required))
     }
 
     /// The state's clearance margin: clearance of the continuous curve minus the radius,

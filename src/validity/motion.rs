@@ -208,11 +208,7 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
 
     /// Checks `q`, leaving its placed points in `out` (false past the deadline).
     fn check_into(&mut self, q: &Config, out: &mut Vec<Point>) -> bool {
-        if self.past_deadline() {
-            return false;
-        }
-        self.place(q, out)
-            .is_ok_and(|required| self.collider.clear(out, required))
+        !self.past_deadline() && self.clear_into(q, out)
     }
 
     /// Whether the motion `a -> b` (`a` valid) is certified valid: the discrete check first,
