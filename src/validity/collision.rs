@@ -81,19 +81,11 @@ impl<'s> Collider<'s> {
     fn boxes(&mut self, world: &[Point]) -> Aabb {
         self.chunks.clear();
         let last = world.len() - 1;
-        for first in (0..last).step_by(CHUNK) {
-            let end = (first + CHUNK).min(last);
-            let (mut low, mut high) = (world[first], world[first]);
-            // Comparisons rather than `f64::min`, whose NaN rule costs several instructions
-            // each (the points are finite).
-            for p in &world[first + 1..=end] {
-                low.x = if p.x < low.x { p.x } else { low.x };
-                low.y = if p.y < low.y { p.y } else { low.y };
-                high.x = if p.x > high.x { p.x } else { high.x };
-                high.y = if p.y > high.y { p.y } else { high.y };
-            }
-            self.chunks.push(Aabb::new(low, high));
-        }
+        self.chunks.extend(
+            (0..last)
+                .step_by(CHUNK)
+                .map(|first| chunk_box(&world[first..=(first + CHUNK).min(last)])),
+        );
         self.chunks[1..]
             .iter()
             .fold(self.chunks[0], |all, chunk| all.merged(chunk))
@@ -218,6 +210,56 @@ impl<'s> Collider<'s> {
     }
 }
 
+/// The box of `points` (not empty, all finite). On x86-64 both coordinates at once in
+/// SSE2 (`minpd`/`maxpd` are the scalar loop's comparisons, so the box is the same bit for
+/// bit): a tenth of a state check went to this loop.
+#[inline]
+fn chunk_box(points: &[Point]) -> Aabb {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: SSE2 is part of every x86-64 processor (the target's baseline).
+    return unsafe { chunk_box_sse2(points) };
+    #[cfg(not(target_arch = "x86_64"))]
+    chunk_box_scalar(points)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "sse2")]
+fn chunk_box_sse2(points: &[Point]) -> Aabb {
+    use std::arch::x86_64::{_mm_max_pd, _mm_min_pd, _mm_set_pd, _mm_storeu_pd};
+    let lanes = |p: &Point| _mm_set_pd(p.y, p.x);
+    let first = lanes(&points[0]);
+    let (mut low, mut high) = (first, first);
+    for p in &points[1..] {
+        let v = lanes(p);
+        // `minpd(a, b)` is `a < b ? a : b` per lane, as the scalar loop's comparisons.
+        low = _mm_min_pd(v, low);
+        high = _mm_max_pd(v, high);
+    }
+    let (mut mins, mut maxs) = ([0.0; 2], [0.0; 2]);
+    // SAFETY: each store writes two f64 into a [f64; 2].
+    unsafe {
+        _mm_storeu_pd(mins.as_mut_ptr(), low);
+        _mm_storeu_pd(maxs.as_mut_ptr(), high);
+    }
+    Aabb::new(Point::new(mins[0], mins[1]), Point::new(maxs[0], maxs[1]))
+}
+
+/// [`chunk_box`] one coordinate at a time (on x86-64, the reference its test holds the
+/// SIMD loop to).
+#[cfg(any(test, not(target_arch = "x86_64")))]
+fn chunk_box_scalar(points: &[Point]) -> Aabb {
+    let (mut low, mut high) = (points[0], points[0]);
+    // Comparisons rather than `f64::min`, whose NaN rule costs several instructions each
+    // (the points are finite).
+    for p in &points[1..] {
+        low.x = if p.x < low.x { p.x } else { low.x };
+        low.y = if p.y < low.y { p.y } else { low.y };
+        high.x = if p.x > high.x { p.x } else { high.x };
+        high.y = if p.y > high.y { p.y } else { high.y };
+    }
+    Aabb::new(low, high)
+}
+
 /// The curve's clearance to the workspace bounds minus `required`, or the side it fails.
 fn bounds_margin(w: &Workspace, curve: &Aabb, required: f64) -> Result<f64, Invalidity> {
     let sides = [
@@ -247,4 +289,40 @@ fn box_gap_sq(mins: &Point, maxs: &Point, b: &Aabb) -> f64 {
     let dx = (mins.x - b.maxs.x).max(b.mins.x - maxs.x).max(0.0);
     let dy = (mins.y - b.maxs.y).max(b.mins.y - maxs.y).max(0.0);
     dx * dx + dy * dy
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn chunk_box_matches_the_scalar_loop_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        for n in 1..=9 {
+            for _ in 0..2000 {
+                let points: Vec<Point> = (0..n)
+                    .map(|_| {
+                        // Signed zeros and ties too, where min/max could tell operands apart.
+                        let mut c = || match rng.random_range(0..4) {
+                            0 => 0.0,
+                            1 => -0.0,
+                            _ => rng.random_range(-3.0..3.0),
+                        };
+                        Point::new(c(), c())
+                    })
+                    .collect();
+                let (simd, scalar) = (chunk_box(&points), chunk_box_scalar(&points));
+                for (u, v) in [
+                    (simd.mins.x, scalar.mins.x),
+                    (simd.mins.y, scalar.mins.y),
+                    (simd.maxs.x, scalar.maxs.x),
+                    (simd.maxs.y, scalar.maxs.y),
+                ] {
+                    assert_eq!(u.to_bits(), v.to_bits(), "{points:?}");
+                }
+            }
+        }
+    }
 }
