@@ -52,6 +52,7 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     let mut worst: f64 = 0.0;
     let (mut jumps, mut shapeless) = (0, 0);
+    let (mut tightened, mut parts) = (0.0, 0);
     // A robot's chain has no displacement bound (`tests/robot.rs`), nor an object resting
     // on pegs (`tests/contact_planning.rs`).
     for scene in shipped().into_iter().filter(Scene::motions_certifiable) {
@@ -120,6 +121,16 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
                     "{}: part [{i}, {j}] moved {moved} > {bound}",
                     scene.name
                 );
+                // Certification's tighter bound of the part, from the state at its start.
+                let (ti, tj) = (i as f64 / steps as f64, j as f64 / steps as f64);
+                let tighter = checker.part_displacement_bound(&a, &b, ti, tj).unwrap();
+                assert!(
+                    moved <= tighter * (1.0 + 1e-9) + 1e-15 && tighter <= bound,
+                    "{}: part [{i}, {j}] moved {moved}, tighter bound {tighter} (plain {bound})",
+                    scene.name
+                );
+                tightened += 1.0 - tighter / bound;
+                parts += 1;
                 if i == 0 && j == steps {
                     worst = worst.max(moved / bound);
                 }
@@ -131,6 +142,13 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
     assert!(jumps < 40, "{jumps} jumps");
     eprintln!("{jumps} jumps; {shapeless} held motions through states with no shape");
     assert!(shapeless < 200, "{shapeless} shapeless held motions");
+    // The placed points tighten the bound, on average, by some percent at least.
+    let mean = tightened / parts as f64;
+    eprintln!(
+        "certification's bound {:.1} % tighter on average",
+        100.0 * mean
+    );
+    assert!(mean > 0.02, "tightened by {mean} on average");
 }
 
 /// `scene`'s file without its obstacles, in a workspace large enough for any motion.

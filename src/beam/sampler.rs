@@ -1,7 +1,7 @@
 use super::error::ShapeError;
 use super::model::BeamModel;
 use super::shape::Shape;
-use crate::geometry::Point;
+use crate::geometry::{Point, place};
 
 /// How sample points are spread along a curve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -81,6 +81,34 @@ impl ShapeSampler {
                 .zip(&self.f1)
                 .zip(&self.f2)
                 .map(|((&u, &f1), &f2)| Point::new(l * u, d * f1 + sl * f2)),
+        );
+    }
+}
+
+impl ShapeSampler {
+    /// [`ShapeSampler::sample_into`] placed in the world with the clamp at `(x, y)`, turned
+    /// by the angle whose `(sin, cos)` is `frame` ([`place`] of each point, in one pass).
+    ///
+    /// # Panics
+    /// As [`ShapeSampler::sample_into`].
+    #[inline]
+    pub fn sample_placed_into(
+        &self,
+        shape: &Shape,
+        (x, y): (f64, f64),
+        frame: (f64, f64),
+        out: &mut Vec<Point>,
+    ) {
+        assert_eq!(shape.model(), self.model, "sampler and shape models differ");
+        let (l, d) = (shape.span(), shape.delta());
+        let sl = shape.end_slope() * l;
+        out.clear();
+        out.extend(
+            self.u
+                .iter()
+                .zip(&self.f1)
+                .zip(&self.f2)
+                .map(|((&u, &f1), &f2)| place(&Point::new(l * u, d * f1 + sl * f2), x, y, frame)),
         );
     }
 }

@@ -61,6 +61,22 @@ impl ShapeModel for GraphModel {
         })
     }
 
+    /// Sampled and placed in one pass (the hot path of every state check).
+    fn sample_placed_into(
+        &self,
+        q: &Config,
+        _local: &mut Vec<Point>,
+        world: &mut Vec<Point>,
+    ) -> Result<Sampled, ShapeError> {
+        let shape = self.beam.shape(q.delta, q.phi)?;
+        self.sampler
+            .sample_placed_into(&shape, (q.x, q.y), q.theta.sin_cos(), world);
+        let dx = shape.span() / (self.sampler.samples() - 1) as f64;
+        Ok(Sampled {
+            chord_gap: dx * dx / 8.0 * shape.max_second_derivative(),
+        })
+    }
+
     fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {
         self.beam
             .shape(q.delta, q.phi)?

@@ -23,7 +23,7 @@ pub use graph::GraphModel;
 pub use held::HeldModel;
 
 use crate::beam::BeamModel;
-use crate::geometry::Point;
+use crate::geometry::{Point, place};
 use crate::space::{Config, Interval};
 
 /// What the rest of the program needs from a shape model. The curve is in its local frame
@@ -42,6 +42,25 @@ pub trait ShapeModel {
     /// # Errors
     /// When the deformation has no shape in this model.
     fn sample_into(&self, q: &Config, out: &mut Vec<Point>) -> Result<Sampled, ShapeError>;
+
+    /// [`ShapeModel::sample_into`] with the points placed in the world at `q`'s clamp
+    /// (`p + R(theta) P`) into `world`; `local` is scratch. A model may do both in one
+    /// pass (the graph models do: the same points, bit for bit).
+    ///
+    /// # Errors
+    /// As [`ShapeModel::sample_into`].
+    fn sample_placed_into(
+        &self,
+        q: &Config,
+        local: &mut Vec<Point>,
+        world: &mut Vec<Point>,
+    ) -> Result<Sampled, ShapeError> {
+        let sampled = self.sample_into(q, local)?;
+        let frame = q.theta.sin_cos();
+        world.clear();
+        world.extend(local.iter().map(|p| place(p, q.x, q.y, frame)));
+        Ok(sampled)
+    }
 
     /// `points` points along the curve, equally spaced in arc length, for drawing and
     /// output.
@@ -209,6 +228,20 @@ impl ShapeModel for ObjectModel {
             ObjectModel::Held(m) => m.sample_into(q, out),
             ObjectModel::Chain(m) => m.sample_into(q, out),
             ObjectModel::Contact(c) => c.sample_into(q, out),
+        }
+    }
+    fn sample_placed_into(
+        &self,
+        q: &Config,
+        local: &mut Vec<Point>,
+        world: &mut Vec<Point>,
+    ) -> Result<Sampled, ShapeError> {
+        match self {
+            ObjectModel::Graph(m) => m.sample_placed_into(q, local, world),
+            ObjectModel::Elastica(m) => m.sample_placed_into(q, local, world),
+            ObjectModel::Held(m) => m.sample_placed_into(q, local, world),
+            ObjectModel::Chain(m) => m.sample_placed_into(q, local, world),
+            ObjectModel::Contact(c) => c.sample_placed_into(q, local, world),
         }
     }
     fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {

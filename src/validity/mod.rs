@@ -17,9 +17,9 @@ pub use recheck::{PathFault, recheck_path};
 
 use collision::Collider;
 
-use crate::geometry::{Point, place};
+use crate::geometry::Point;
 use crate::model::ShapeError;
-use crate::model::{ObjectModel, ShapeModel};
+use crate::model::{ObjectModel, Sampled, ShapeModel};
 use crate::scene::Scene;
 use crate::settings::MotionCheck;
 use crate::space::{Config, ConfigSpace};
@@ -173,7 +173,7 @@ impl<'s, M: ShapeModel> ValidityChecker<'s, M> {
     /// [`ValidityChecker::is_valid`], leaving the state's placed points in `world`.
     fn clear_into(&mut self, q: &Config, world: &mut Vec<Point>) -> bool {
         self.place(q, world)
-            .is_ok_and(|required| self.collider.clear(world, required))
+            .is_ok_and(|sampled| self.collider.clear(world, self.required(sampled)))
     }
 
     /// The state's clearance margin: clearance of the continuous curve minus the radius,
@@ -183,20 +183,20 @@ impl<'s, M: ShapeModel> ValidityChecker<'s, M> {
         let mut world = std::mem::take(&mut self.world);
         let result = self
             .place(q, &mut world)
-            .and_then(|required| self.collider.margin(&world, required, cutoff));
+            .and_then(|sampled| self.collider.margin(&world, self.required(sampled), cutoff));
         self.world = world;
         result
     }
 
-    /// Counts a state, places its sample points in `world`, and returns the clearance its
-    /// polyline needs.
-    fn place(&mut self, q: &Config, world: &mut Vec<Point>) -> Result<f64, Invalidity> {
+    /// Counts a state and places its sample points in `world`.
+    fn place(&mut self, q: &Config, world: &mut Vec<Point>) -> Result<Sampled, Invalidity> {
         self.counts.states += 1;
-        let sampled = self.model.sample_into(q, &mut self.local)?;
-        let frame = q.theta.sin_cos();
-        world.clear();
-        world.extend(self.local.iter().map(|p| place(p, q.x, q.y, frame)));
-        Ok(self.scene.object.radius + sampled.chord_gap + self.scene.precision)
+        Ok(self.model.sample_placed_into(q, &mut self.local, world)?)
+    }
+
+    /// The clearance the polyline of a state sampled as `sampled` needs.
+    fn required(&self, sampled: Sampled) -> f64 {
+        self.scene.object.radius + sampled.chord_gap + self.scene.precision
     }
 }
 

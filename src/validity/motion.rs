@@ -46,6 +46,33 @@ pub enum Uncertified {
     InvalidAlong,
 }
 
+/// The rigid motion's lever at a state `q` of the motion `a -> b`: the largest `|dp +
+/// dtheta J (W_k - p)|` over `q`'s placed points `W_k`, with `dp` and `dtheta` the whole
+/// motion's (a part `h` of it has `h` times both).
+#[derive(Debug, Clone, Copy, Default)]
+struct Lever {
+    per_unit: f64,
+    chord_gap: f64,
+}
+
+impl Lever {
+    fn of(world: &[Point], q: &Config, a: &Config, b: &Config, chord_gap: f64) -> Lever {
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        let turn = wrap_angle(b.theta - a.theta);
+        let most = world
+            .iter()
+            .map(|w| {
+                let (u, v) = (dx - turn * (w.y - q.y), dy + turn * (w.x - q.x));
+                u * u + v * v
+            })
+            .fold(0.0, |most, d| if d > most { d } else { most });
+        Lever {
+            per_unit: most.sqrt(),
+            chord_gap,
+        }
+    }
+}
+
 /// Largest displacement between matching points of two placed polylines.
 fn displacement(a: &[Point], b: &[Point]) -> f64 {
     // A comparison rather than `f64::max`, whose NaN rule costs several instructions (the
@@ -58,9 +85,52 @@ fn displacement(a: &[Point], b: &[Point]) -> f64 {
 }
 
 /// Whether no matching points of two placed polylines are more than `limit` apart (as
-/// [`displacement`] `<= limit`, and cheaper: the comparisons do not wait on each other).
+/// [`displacement`] `<= limit`, and cheaper). On x86-64 two points at a time in SSE2, with
+/// the scalar loop's operations (the same answer, bit for bit): discrete refinement asks
+/// it of every pair of consecutive states, a tenth of a search's time.
+#[inline]
 fn within(a: &[Point], b: &[Point], limit: f64) -> bool {
-    let limit_sq = limit * limit;
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: SSE2 is part of every x86-64 processor (the target's baseline).
+    return unsafe { within_sse2(a, b, limit * limit) };
+    #[cfg(not(target_arch = "x86_64"))]
+    within_scalar(a, b, limit * limit)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "sse2")]
+fn within_sse2(a: &[Point], b: &[Point], limit_sq: f64) -> bool {
+    use std::arch::x86_64::{
+        _mm_add_pd, _mm_cvtsd_f64, _mm_max_pd, _mm_mul_pd, _mm_set_pd, _mm_setzero_pd, _mm_sub_pd,
+        _mm_unpackhi_pd, _mm_unpacklo_pd,
+    };
+    let lanes = |p: &Point| _mm_set_pd(p.y, p.x);
+    // The squared distances of points 2i and 2i + 1 (the two lanes).
+    let pair = |pa: &[Point], pb: &[Point]| {
+        let d0 = _mm_sub_pd(lanes(&pa[0]), lanes(&pb[0]));
+        let d1 = _mm_sub_pd(lanes(&pa[1]), lanes(&pb[1]));
+        let (dx, dy) = (_mm_unpacklo_pd(d0, d1), _mm_unpackhi_pd(d0, d1));
+        _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy))
+    };
+    let n = a.len().min(b.len());
+    // Two running maxima, four points a step, so that the maxima do not wait on each
+    // other (`maxpd`'s latency bounded the one-maximum loop). Squared distances are never
+    // negative: 0 starts them.
+    let (mut even, mut odd) = (_mm_setzero_pd(), _mm_setzero_pd());
+    let quads = n / 4 * 4;
+    for (pa, pb) in a[..quads].chunks_exact(4).zip(b[..quads].chunks_exact(4)) {
+        even = _mm_max_pd(pair(&pa[..2], &pb[..2]), even);
+        odd = _mm_max_pd(pair(&pa[2..], &pb[2..]), odd);
+    }
+    let most = _mm_max_pd(even, odd);
+    let quads_within = _mm_cvtsd_f64(most).max(_mm_cvtsd_f64(_mm_unpackhi_pd(most, most)));
+    quads_within <= limit_sq && within_scalar(&a[quads..n], &b[quads..n], limit_sq)
+}
+
+/// [`within`] one point at a time (on x86-64, the last points of a count not a multiple of
+/// four, and the reference its test holds the SIMD loop to).
+#[inline]
+fn within_scalar(a: &[Point], b: &[Point], limit_sq: f64) -> bool {
     a.iter()
         .zip(b)
         .all(|(p, q)| (p - q).norm_squared() <= limit_sq)
@@ -77,6 +147,45 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
         let translation = (b.x - a.x).hypot(b.y - a.y);
         let turn = wrap_angle(b.theta - a.theta).abs();
         translation + turn * local.reach + local.travel
+    }
+
+    /// The bound certification uses for the part `[t, u]` of the motion `a -> b`: at most
+    /// [`ValidityChecker::displacement_bound`]'s, tightened with the state at `t`'s placed
+    /// points. `None` when that state has no shape. (Counts the state.)
+    pub fn part_displacement_bound(
+        &mut self,
+        a: &Config,
+        b: &Config,
+        t: f64,
+        u: f64,
+    ) -> Option<f64> {
+        let q = self.space.interpolate(a, b, t);
+        let mut world = std::mem::take(&mut self.world);
+        let bound = self.place(&q, &mut world).ok().map(|sampled| {
+            let lever = Lever::of(&world, &q, a, b, sampled.chord_gap);
+            self.part_bound(&lever, &q, &self.space.interpolate(a, b, u), u - t)
+        });
+        self.world = world;
+        bound
+    }
+
+    /// [`ValidityChecker::displacement_bound`] of the part `q -> to` of a motion, where
+    /// `q`'s placed points give a tighter bound for the rigid part: over the part a point
+    /// `p + R P` moves by `dp + (R(dtheta) - I) R P` plus at most the model's travel, and
+    /// `(R(dtheta) - I) R P` is `dtheta J R P` within `(dtheta^2 / 2 + |dtheta|^3 / 6)
+    /// |P|` (`J` the quarter turn). `|dp + dtheta J R P|` is convex in `P`, so over the
+    /// polyline it is largest at a sample point; the curve is within the chord gap of the
+    /// polyline. The part is `h` of the motion, whose `lever` is the largest `|dp + dtheta
+    /// J R P_k|` per unit of `h` (both are linear in `h`). The smaller of the two bounds.
+    fn part_bound(&self, lever: &Lever, q: &Config, to: &Config, h: f64) -> f64 {
+        let local = self.model.motion_bound(q, to);
+        let turn = wrap_angle(to.theta - q.theta).abs();
+        let plain = (to.x - q.x).hypot(to.y - q.y) + turn * local.reach + local.travel;
+        let vector = h * lever.per_unit
+            + turn * lever.chord_gap
+            + turn * turn * (0.5 + turn / 6.0) * local.reach
+            + local.travel;
+        plain.min(vector)
     }
 
     /// Discrete check, as OMPL's: the end first, then `n = ceil(D / resolution)` uniform
@@ -96,10 +205,10 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
             pool.resize_with(2, Vec::new);
         }
         // Slot 1 holds b's points, slot 0 a's (a is valid: only placed).
-        let Ok(required) = self.place(b, &mut pool[1]) else {
+        let Ok(sampled) = self.place(b, &mut pool[1]) else {
             return false;
         };
-        if !self.collider.clear(&pool[1], required) {
+        if !self.collider.clear(&pool[1], self.required(sampled)) {
             return false;
         }
         // Placing `a` (a shape, counted as a state) gives the displacements to measure.
@@ -211,6 +320,41 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
         !self.past_deadline() && self.clear_into(q, out)
     }
 
+    /// A state `q` of the advancement along `a -> b`, with `rest` of the motion after it:
+    /// its margin (looked for no farther than `farthest`), the bound on the rest, and its
+    /// lever. `Err(None)`: no finite bound.
+    fn advancement_state(
+        &mut self,
+        q: &Config,
+        a: &Config,
+        b: &Config,
+        rest: f64,
+        farthest: f64,
+    ) -> Result<(f64, f64, Lever), Option<Invalidity>> {
+        let mut world = std::mem::take(&mut self.world);
+        let placed = self.place(q, &mut world).map_err(|why| {
+            // A state with no shape, on a motion with no bound, is reported as the latter.
+            self.displacement_bound(q, b).is_finite().then_some(why)
+        });
+        let result = placed.and_then(|sampled| {
+            let lever = Lever::of(&world, q, a, b, sampled.chord_gap);
+            let bound = self.part_bound(&lever, q, b, rest);
+            if !bound.is_finite() {
+                return Err(None);
+            }
+            // Clearance beyond the rest of the motion's travel is not needed, but is looked
+            // for up to the resolution, so that the least margin reported means something.
+            let cutoff = bound.min(farthest).max(self.resolution);
+            let margin = self
+                .collider
+                .margin(&world, self.required(sampled), cutoff)
+                .map_err(Some)?;
+            Ok((margin, bound, lever))
+        });
+        self.world = world;
+        result
+    }
+
     /// Whether the motion `a -> b` (`a` valid) is certified valid: the discrete check first,
     /// which rejects most invalid motions in a few states (conservative advancement
     /// toward an obstacle takes ever smaller steps and spends its budget before it reaches
@@ -274,15 +418,12 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
                 return Err(Uncertified::Deadline { t });
             }
             let q = self.space.interpolate(a, b, t);
-            let rest = self.displacement_bound(&q, b);
-            if !rest.is_finite() {
-                return Err(Uncertified::Unbounded);
-            }
-            // Clearance beyond the rest of the motion's travel is not needed, but is looked
-            // for up to the resolution, so that the least margin reported means something.
-            let margin = self
-                .margin(&q, rest.min(farthest).max(self.resolution))
-                .map_err(|why| Uncertified::Invalid { t, why })?;
+            let (margin, rest, lever) = self
+                .advancement_state(&q, a, b, 1.0 - t, farthest)
+                .map_err(|why| match why {
+                    Some(why) => Uncertified::Invalid { t, why },
+                    None => Uncertified::Unbounded,
+                })?;
             least = least.min(margin);
             farthest = 2.0 * margin * (1.0 + 1e-9);
             // A hair under the margin, so that the clearance stays strictly above.
@@ -296,15 +437,61 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
             // The part [t, 1] moves at most `rest`; its sub-part [t, t + h] at most
             // `rest h / (1 - t)`. A shorter part's own bound may allow a longer step.
             let mut h = (1.0 - t) * allowed / rest;
-            let rate = self.displacement_bound(&q, &self.space.interpolate(a, b, t + h)) / h;
+            let rate = self.part_bound(&lever, &q, &self.space.interpolate(a, b, t + h), h) / h;
             if rate > 0.0 {
                 let longer = (allowed / rate).min(1.0 - t);
-                let reach = self.displacement_bound(&q, &self.space.interpolate(a, b, t + longer));
+                let reach = self.part_bound(
+                    &lever,
+                    &q,
+                    &self.space.interpolate(a, b, t + longer),
+                    longer,
+                );
                 if reach <= allowed {
                     h = longer;
                 }
             }
             t += h;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn within_answers_as_the_scalar_loop() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let mut answers = [0; 2];
+        for n in 1..=9 {
+            for _ in 0..3000 {
+                let a: Vec<Point> = (0..n)
+                    .map(|_| Point::new(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0)))
+                    .collect();
+                let b: Vec<Point> = a
+                    .iter()
+                    .map(|p| {
+                        p + nalgebra::Vector2::new(
+                            rng.random_range(-0.009..0.009),
+                            rng.random_range(-0.009..0.009),
+                        )
+                    })
+                    .collect();
+                // Limits at and beside the largest displacement itself, where one ulp counts.
+                let exact = displacement(&a, &b);
+                for limit in [exact, exact.next_down(), exact.next_up(), 0.01, 0.0] {
+                    assert_eq!(
+                        within(&a, &b, limit),
+                        within_scalar(&a, &b, limit * limit),
+                        "{a:?} {b:?} {limit}"
+                    );
+                }
+                answers[usize::from(within(&a, &b, 0.01))] += 1;
+            }
+        }
+        // Both answers were asked for often.
+        assert!(answers.iter().all(|&n| n > 1000), "{answers:?}");
     }
 }

@@ -109,7 +109,11 @@ fn measured(
         let mut points = Vec::new();
         checker
             .place(&q, &mut points)
-            .and_then(|required| checker.collider.margin(&points, required, 0.0))
+            .and_then(|sampled| {
+                checker
+                    .collider
+                    .margin(&points, checker.required(sampled), 0.0)
+            })
             .map_err(|why| PathFault::InvalidAt { motion, t, why })?;
         Ok::<_, PathFault>(points)
     };
