@@ -194,6 +194,128 @@ fn arc_length_and_rate_scalar(rule: &Rule, delta: f64, slope: f64, span: f64) ->
     })
 }
 
+/// The arc length `F + length` and `dF/dL`, `d2F/dL2`, `d3F/dL3` at the span `L`, by the
+/// rule, for the Chebyshev step from a close guess. With `p = delta f1' + s L f2'` and
+/// `r = sqrt(L^2 + p^2)`: `dr/dL = (L + p s f2') / r`, `d2r/dL2 = (delta f1')^2 / r^3` (the
+/// `s f2'` terms cancel: the arc length is convex in `L`) and `d3r/dL3 = -3 (delta f1')^2
+/// (dr/dL) / r^4`. On x86-64 two nodes at a time in SSE2, with
+/// [`arc_length_derivatives_scalar`]'s operations and summation order (the same sums, bit
+/// for bit).
+#[inline]
+fn arc_length_derivatives(rule: &Rule, delta: f64, slope: f64, span: f64) -> [f64; 4] {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: SSE2 is part of every x86-64 processor (the target's baseline).
+    return unsafe { arc_length_derivatives_sse2(rule, delta, slope, span) };
+    #[cfg(not(target_arch = "x86_64"))]
+    arc_length_derivatives_scalar(rule, delta, slope, span)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "sse2")]
+fn arc_length_derivatives_sse2(rule: &Rule, delta: f64, slope: f64, span: f64) -> [f64; 4] {
+    use std::arch::x86_64::{
+        __m128d, _mm_add_pd, _mm_cvtsd_f64, _mm_div_pd, _mm_mul_pd, _mm_set_pd, _mm_set1_pd,
+        _mm_setzero_pd, _mm_sqrt_pd, _mm_unpackhi_pd,
+    };
+    let (l2, sl) = (_mm_set1_pd(span * span), _mm_set1_pd(slope * span));
+    let (vd, vs, vl) = (_mm_set1_pd(delta), _mm_set1_pd(slope), _mm_set1_pd(span));
+    let (one, minus_three) = (_mm_set1_pd(1.0), _mm_set1_pd(-3.0));
+    // Partial sums of nodes 4k, 4k + 1 ([0]) and 4k + 2, 4k + 3 ([1]), per output.
+    let mut sums = [[_mm_setzero_pd(); 2]; 4];
+    let lanes = rule
+        .weights
+        .chunks_exact(4)
+        .zip(rule.d1.chunks_exact(4))
+        .zip(rule.d2.chunks_exact(4));
+    for ((w, d1), d2) in lanes {
+        for half in 0..2 {
+            let i = 2 * half;
+            let w = _mm_set_pd(w[i + 1], w[i]);
+            let d1 = _mm_set_pd(d1[i + 1], d1[i]);
+            let d2 = _mm_set_pd(d2[i + 1], d2[i]);
+            let q = _mm_mul_pd(vd, d1);
+            let p = _mm_add_pd(q, _mm_mul_pd(sl, d2));
+            let r = _mm_sqrt_pd(_mm_add_pd(l2, _mm_mul_pd(p, p)));
+            let inv = _mm_div_pd(one, r);
+            let rate = _mm_mul_pd(_mm_add_pd(vl, _mm_mul_pd(_mm_mul_pd(p, vs), d2)), inv);
+            let curve = _mm_mul_pd(_mm_mul_pd(q, q), _mm_mul_pd(inv, _mm_mul_pd(inv, inv)));
+            let third = _mm_mul_pd(_mm_mul_pd(minus_three, curve), _mm_mul_pd(rate, inv));
+            for (sum, value) in sums.iter_mut().zip([r, rate, curve, third]) {
+                sum[half] = _mm_add_pd(sum[half], _mm_mul_pd(w, value));
+            }
+        }
+    }
+    // (a0 + a1) + (a2 + a3), as the scalar sum.
+    let total = |[low, high]: [__m128d; 2]| {
+        let low = _mm_cvtsd_f64(low) + _mm_cvtsd_f64(_mm_unpackhi_pd(low, low));
+        let high = _mm_cvtsd_f64(high) + _mm_cvtsd_f64(_mm_unpackhi_pd(high, high));
+        low + high
+    };
+    sums.map(total)
+}
+
+/// [`arc_length_derivatives`] one node at a time (on x86-64, the reference its test holds
+/// the SIMD loop to).
+#[cfg(any(test, not(target_arch = "x86_64")))]
+fn arc_length_derivatives_scalar(rule: &Rule, delta: f64, slope: f64, span: f64) -> [f64; 4] {
+    let (l2, sl) = (span * span, slope * span);
+    let mut sums = [[0.0; 4]; 4];
+    for (k, ((w, d1), d2)) in rule.weights.iter().zip(&rule.d1).zip(&rule.d2).enumerate() {
+        let q = delta * d1;
+        let p = q + sl * d2;
+        let r = (l2 + p * p).sqrt();
+        let inv = 1.0 / r;
+        let rate = (span + p * slope * d2) * inv;
+        let curve = q * q * (inv * (inv * inv));
+        let third = -3.0 * curve * (rate * inv);
+        for (sum, value) in sums.iter_mut().zip([r, rate, curve, third]) {
+            sum[k % 4] += w * value;
+        }
+    }
+    sums.map(|a| (a[0] + a[1]) + (a[2] + a[3]))
+}
+
+/// The span from a guess within about 1e-4 of it (the table's): Chebyshev steps on the
+/// rule the shape needs, each from one evaluation of the arc length and its first three
+/// derivatives, so that a guess within 1e-6 needs one. Chebyshev's error after a step from
+/// error `e` is about `(2 A^2 - B) e^3` (`A = F2 / (2 F1)`, `B = F3 / (6 F1)`, `Fk` the
+/// k-th derivative at the step's start); a step is final when four times that is below
+/// 1e-16 of the span, or when the Newton step is as small as [`final_step`] allows (the
+/// safeguarded solve's own rule). `None` when three steps do not get there (the
+/// safeguarded solve takes over).
+fn polish_span(
+    model: BeamModel,
+    length: f64,
+    delta: f64,
+    slope: f64,
+    guess: f64,
+) -> Option<(f64, usize)> {
+    let in_range =
+        |(span, level): (f64, usize)| (span > 0.0 && span <= length).then_some((span, level));
+    let mut span = guess;
+    for _ in 0..3 {
+        in_range((span, 0))?;
+        let level = quadrature::arc_length_level(slope_rate(model, delta, slope, span));
+        let [arc, rate, curve, third] =
+            arc_length_derivatives(quadrature::rule(model, level), delta, slope, span);
+        let residual = arc - length;
+        if residual.abs() <= 4.0 * f64::EPSILON * length {
+            return Some((span, level));
+        }
+        let newton = -residual / rate;
+        if newton.abs() <= final_step(model, length, delta, span) * span {
+            return in_range((span + newton, level));
+        }
+        let (a, b) = (curve / (2.0 * rate), third / (6.0 * rate));
+        let error = (2.0 * a * a - b).abs() * newton.abs().powi(3);
+        span += newton - a * newton * newton;
+        if 4.0 * error <= 1e-16 * span {
+            return in_range((span, level));
+        }
+    }
+    None
+}
+
 /// The arc length alone.
 #[inline]
 fn arc_length(rule: &Rule, delta: f64, slope: f64, span: f64) -> f64 {
@@ -238,15 +360,15 @@ fn solve_span(
     phi: f64,
     slope: f64,
 ) -> Result<(f64, usize), ShapeError> {
-    let tabulated = span_table(model).guess(delta / length, phi);
-    solve_span_from(
-        model,
-        length,
-        delta,
-        phi,
-        slope,
-        tabulated.map(|s| s * length),
-    )
+    let tabulated = span_table(model)
+        .guess(delta / length, phi)
+        .map(|s| s * length);
+    if let Some(solved) =
+        tabulated.and_then(|guess| polish_span(model, length, delta, slope, guess))
+    {
+        return Ok(solved);
+    }
+    solve_span_from(model, length, delta, phi, slope, tabulated)
 }
 
 /// [`solve_span`] from `guess`, if any, else from the small-slope span.
@@ -574,6 +696,7 @@ mod tests {
             .flat_map(|m| [(m, (0.6, 1.1, 1e-6)), (m, (TABLE_DELTA, TABLE_PHI, 1e-4))])
         {
             let (mut worst, mut worst_at) = (0.0_f64, (0.0, 0.0));
+            let mut polished = 0;
             for _ in 0..20_000 {
                 let delta = rng.random_range(-most_delta..=most_delta);
                 let phi = rng.random_range(-most_phi..=most_phi);
@@ -584,6 +707,7 @@ mod tests {
                     (worst, worst_at) = (error, (delta, phi));
                 }
                 let (solved, _) = solve_span(model, 1.0, delta, phi, phi.tan()).unwrap();
+                polished += usize::from(polish_span(model, 1.0, delta, phi.tan(), guess).is_some());
                 assert!(
                     (solved - exact).abs() <= 16.0 * f64::EPSILON * exact / (1.0 - delta.abs()),
                     "{model}: {delta} {phi}: {solved} against {exact}"
@@ -593,7 +717,11 @@ mod tests {
                 worst < bound,
                 "{model}: guess off by {worst:e} at {worst_at:?}"
             );
-            println!("{model}: the guess is off by at most {worst:e} (at {worst_at:?})");
+            // The Chebyshev steps finish nearly every solve from the table's guess.
+            assert!(polished >= 19_800, "{model}: {polished} of 20 000 polished");
+            println!(
+                "{model}: the guess is off by at most {worst:e} (at {worst_at:?}); {polished} polished"
+            );
         }
         assert!(span_table(BeamModel::KohLiu).guess(0.95, 0.0).is_none());
         assert!(span_table(BeamModel::KohLiu).guess(0.0, -1.4).is_none());
@@ -614,6 +742,9 @@ mod tests {
                     let scalar = arc_length_and_rate_scalar(rule, delta, slope, span);
                     assert_eq!(fast.0.to_bits(), scalar.0.to_bits());
                     assert_eq!(fast.1.to_bits(), scalar.1.to_bits());
+                    let fast = arc_length_derivatives(rule, delta, slope, span);
+                    let scalar = arc_length_derivatives_scalar(rule, delta, slope, span);
+                    assert_eq!(fast.map(f64::to_bits), scalar.map(f64::to_bits));
                 }
             }
         }
