@@ -71,21 +71,10 @@ impl ShapeSampler {
     /// If the shape is of another model than the sampler (a programming error).
     #[inline]
     pub fn sample_into(&self, shape: &Shape, out: &mut Vec<Point>) {
-        assert_eq!(shape.model(), self.model, "sampler and shape models differ");
-        let (l, d) = (shape.span(), shape.delta());
-        let sl = shape.end_slope() * l;
         out.clear();
-        out.extend(
-            self.u
-                .iter()
-                .zip(&self.f1)
-                .zip(&self.f2)
-                .map(|((&u, &f1), &f2)| Point::new(l * u, d * f1 + sl * f2)),
-        );
+        out.extend(self.local_points(shape));
     }
-}
 
-impl ShapeSampler {
     /// [`ShapeSampler::sample_into`] placed in the world with the clamp at `(x, y)`, turned
     /// by the angle whose `(sin, cos)` is `frame` ([`place`] of each point, in one pass).
     ///
@@ -99,17 +88,21 @@ impl ShapeSampler {
         frame: (f64, f64),
         out: &mut Vec<Point>,
     ) {
+        out.clear();
+        out.extend(self.local_points(shape).map(|p| place(&p, x, y, frame)));
+    }
+
+    /// The shape's sample points in its local frame.
+    #[inline]
+    fn local_points(&self, shape: &Shape) -> impl Iterator<Item = Point> + '_ {
         assert_eq!(shape.model(), self.model, "sampler and shape models differ");
         let (l, d) = (shape.span(), shape.delta());
         let sl = shape.end_slope() * l;
-        out.clear();
-        out.extend(
-            self.u
-                .iter()
-                .zip(&self.f1)
-                .zip(&self.f2)
-                .map(|((&u, &f1), &f2)| place(&Point::new(l * u, d * f1 + sl * f2), x, y, frame)),
-        );
+        self.u
+            .iter()
+            .zip(&self.f1)
+            .zip(&self.f2)
+            .map(move |((&u, &f1), &f2)| Point::new(l * u, d * f1 + sl * f2))
     }
 }
 

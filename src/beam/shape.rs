@@ -129,73 +129,10 @@ fn slope_rate(model: BeamModel, delta: f64, slope: f64, span: f64) -> f64 {
     model.max_slope_rate(delta / span, slope)
 }
 
-/// `(arc length, d arc length / dL)` at span `span` by the rule:
-/// `integral_0^1 sqrt(L^2 + p^2) du` with `p = delta f1' + s L f2'`, and its L-derivative.
-/// The span solve's hot loop: on x86-64 two nodes at a time in SSE2 (a square root and a
-/// division per node are its cost), with the same operations in the same order as
-/// [`arc_length_and_rate_scalar`], so the result is the same bit for bit.
-#[inline]
-fn arc_length_and_rate(rule: &Rule, delta: f64, slope: f64, span: f64) -> (f64, f64) {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: SSE2 is part of every x86-64 processor (the target's baseline).
-    return unsafe { arc_length_and_rate_sse2(rule, delta, slope, span) };
-    #[cfg(not(target_arch = "x86_64"))]
-    arc_length_and_rate_scalar(rule, delta, slope, span)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "sse2")]
-fn arc_length_and_rate_sse2(rule: &Rule, delta: f64, slope: f64, span: f64) -> (f64, f64) {
-    use std::arch::x86_64::{
-        _mm_add_pd, _mm_cvtsd_f64, _mm_div_pd, _mm_mul_pd, _mm_set_pd, _mm_set1_pd, _mm_setzero_pd,
-        _mm_sqrt_pd, _mm_unpackhi_pd,
-    };
-    let (l2, sl) = (_mm_set1_pd(span * span), _mm_set1_pd(slope * span));
-    let (vd, vs, vl) = (_mm_set1_pd(delta), _mm_set1_pd(slope), _mm_set1_pd(span));
-    // Partial sums of nodes 4k, 4k + 1 (low) and 4k + 2, 4k + 3 (high), as the scalar
-    // loop's four.
-    let (mut a_low, mut a_high) = (_mm_setzero_pd(), _mm_setzero_pd());
-    let (mut b_low, mut b_high) = (_mm_setzero_pd(), _mm_setzero_pd());
-    let lanes = rule
-        .weights
-        .chunks_exact(4)
-        .zip(rule.d1.chunks_exact(4))
-        .zip(rule.d2.chunks_exact(4));
-    for ((w, d1), d2) in lanes {
-        for (i, a, b) in [(0, &mut a_low, &mut b_low), (2, &mut a_high, &mut b_high)] {
-            let w = _mm_set_pd(w[i + 1], w[i]);
-            let d1 = _mm_set_pd(d1[i + 1], d1[i]);
-            let d2 = _mm_set_pd(d2[i + 1], d2[i]);
-            let p = _mm_add_pd(_mm_mul_pd(vd, d1), _mm_mul_pd(sl, d2));
-            let r = _mm_sqrt_pd(_mm_add_pd(l2, _mm_mul_pd(p, p)));
-            let rate = _mm_div_pd(_mm_add_pd(vl, _mm_mul_pd(_mm_mul_pd(p, vs), d2)), r);
-            *a = _mm_add_pd(*a, _mm_mul_pd(w, r));
-            *b = _mm_add_pd(*b, _mm_mul_pd(w, rate));
-        }
-    }
-    // (a0 + a1) + (a2 + a3), as the scalar sum.
-    let low = _mm_cvtsd_f64(a_low) + _mm_cvtsd_f64(_mm_unpackhi_pd(a_low, a_low));
-    let high = _mm_cvtsd_f64(a_high) + _mm_cvtsd_f64(_mm_unpackhi_pd(a_high, a_high));
-    let rate_low = _mm_cvtsd_f64(b_low) + _mm_cvtsd_f64(_mm_unpackhi_pd(b_low, b_low));
-    let rate_high = _mm_cvtsd_f64(b_high) + _mm_cvtsd_f64(_mm_unpackhi_pd(b_high, b_high));
-    (low + high, rate_low + rate_high)
-}
-
-/// [`arc_length_and_rate`] one node at a time (on x86-64, the reference its test holds the
-/// SIMD loop to).
-#[cfg(any(test, not(target_arch = "x86_64")))]
-#[inline]
-fn arc_length_and_rate_scalar(rule: &Rule, delta: f64, slope: f64, span: f64) -> (f64, f64) {
-    let (l2, sl) = (span * span, slope * span);
-    rule.integrate2(|n| {
-        let p = delta * n.d1 + sl * n.d2;
-        let r = (l2 + p * p).sqrt();
-        (r, (span + p * slope * n.d2) / r)
-    })
-}
-
 /// The arc length `F + length` and `dF/dL`, `d2F/dL2`, `d3F/dL3` at the span `L`, by the
-/// rule, for the Chebyshev step from a close guess. With `p = delta f1' + s L f2'` and
+/// rule: the span solve's hot loop (a square root and a division per node are its cost;
+/// the Chebyshev step from a close guess uses all four, the safeguarded solve the first
+/// two). With `p = delta f1' + s L f2'` and
 /// `r = sqrt(L^2 + p^2)`: `dr/dL = (L + p s f2') / r`, `d2r/dL2 = (delta f1')^2 / r^3` (the
 /// `s f2'` terms cancel: the arc length is convex in `L`) and `d3r/dL3 = -3 (delta f1')^2
 /// (dr/dL) / r^4`. On x86-64 two nodes at a time in SSE2, with
@@ -407,8 +344,8 @@ fn solve_span_from(
             if final_stage {
                 level = quadrature::arc_length_level(slope_rate(model, delta, slope, span));
             }
-            let (arc, rate) =
-                arc_length_and_rate(quadrature::rule(model, level), delta, slope, span);
+            let [arc, rate, ..] =
+                arc_length_derivatives(quadrature::rule(model, level), delta, slope, span);
             residual = arc - length;
             // At the rounding level of the arc length the span is as exact as the
             // problem's conditioning allows (near |delta| = length the root is steep).
@@ -738,10 +675,6 @@ mod tests {
                     let span = rng.random_range(1e-3..10.0);
                     let delta = rng.random_range(-span..span);
                     let slope = rng.random_range(-30.0..30.0);
-                    let fast = arc_length_and_rate(rule, delta, slope, span);
-                    let scalar = arc_length_and_rate_scalar(rule, delta, slope, span);
-                    assert_eq!(fast.0.to_bits(), scalar.0.to_bits());
-                    assert_eq!(fast.1.to_bits(), scalar.1.to_bits());
                     let fast = arc_length_derivatives(rule, delta, slope, span);
                     let scalar = arc_length_derivatives_scalar(rule, delta, slope, span);
                     assert_eq!(fast.map(f64::to_bits), scalar.map(f64::to_bits));

@@ -42,6 +42,15 @@ impl GraphModel {
     pub fn sample_shape(&self, shape: &Shape, out: &mut Vec<Point>) {
         self.sampler.sample_into(shape, out);
     }
+
+    /// How far `shape`'s curve strays from the polyline through its samples: the chord
+    /// gap `dx^2 / 8 max|v''|`.
+    fn sampled(&self, shape: &Shape) -> Sampled {
+        let dx = shape.span() / (self.sampler.samples() - 1) as f64;
+        Sampled {
+            chord_gap: dx * dx / 8.0 * shape.max_second_derivative(),
+        }
+    }
 }
 
 impl ShapeModel for GraphModel {
@@ -55,10 +64,7 @@ impl ShapeModel for GraphModel {
     fn sample_into(&self, q: &Config, out: &mut Vec<Point>) -> Result<Sampled, ShapeError> {
         let shape = self.beam.shape(q.delta, q.phi)?;
         self.sampler.sample_into(&shape, out);
-        let dx = shape.span() / (self.sampler.samples() - 1) as f64;
-        Ok(Sampled {
-            chord_gap: dx * dx / 8.0 * shape.max_second_derivative(),
-        })
+        Ok(self.sampled(&shape))
     }
 
     /// Sampled and placed in one pass (the hot path of every state check).
@@ -71,10 +77,7 @@ impl ShapeModel for GraphModel {
         let shape = self.beam.shape(q.delta, q.phi)?;
         self.sampler
             .sample_placed_into(&shape, (q.x, q.y), q.theta.sin_cos(), world);
-        let dx = shape.span() / (self.sampler.samples() - 1) as f64;
-        Ok(Sampled {
-            chord_gap: dx * dx / 8.0 * shape.max_second_derivative(),
-        })
+        Ok(self.sampled(&shape))
     }
 
     fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {

@@ -49,7 +49,7 @@ pub enum Uncertified {
 /// The rigid motion's lever at a state `q` of the motion `a -> b`: the largest `|dp +
 /// dtheta J (W_k - p)|` over `q`'s placed points `W_k`, with `dp` and `dtheta` the whole
 /// motion's (a part `h` of it has `h` times both).
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 struct Lever {
     per_unit: f64,
     chord_gap: f64,
