@@ -340,3 +340,65 @@ fn margins_match_parry_distances() {
         "{compared} compared, {touching} touching"
     );
 }
+
+/// A chunk of curve is passed over when [`Leaf::box_within`] says no point of its box comes
+/// within `d` of the leaf: then no segment inside the box does, for circles, rotated
+/// rectangles, convex polygons and the lone long edges and edge runs of non-convex ones.
+#[test]
+fn a_box_said_to_be_farther_than_d_from_a_leaf_holds_no_segment_within_d() {
+    use parry2d_f64::bounding_volume::Aabb;
+    let obstacles = format!(
+        "[[obstacles]]\ncircle = {{ center = [1.0, 1.0], radius = 0.3 }}\n\
+         [[obstacles]]\nrectangle = {{ center = [3.0, 1.0], half_extents = [0.4, 0.2], angle = 0.7 }}\n\
+         [[obstacles]]\npolygon = [[1.0, 2.0], [1.5, 1.8], [2.0, 2.2], [1.4, 2.6]]\n\
+         [[obstacles]]\npolygon = [[1.576899, 0.378129], [2.54224, 0.905497], [1.823101, 2.221871], [1.48962, 2.039689], [1.551945, 1.925604], [1.727462, 2.021489], [2.312361, 0.950838], [1.66295, 0.596063], [1.078051, 1.666714], [1.253567, 1.762599], [1.191242, 1.876685], [0.85776, 1.694503]]\n{}",
+        wavy_polygon((0.4, 2.5), 0.3, 170, 0.15)
+    );
+    let scene = scene("", &obstacles);
+    let index = &scene.index;
+    let everything = Aabb::new(Point::new(-10.0, -10.0), Point::new(10.0, 10.0));
+    let leaves: Vec<usize> = index.leaves_meeting(&everything).collect();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
+    let (mut passed_over, mut tried) = (0, 0);
+    for _ in 0..40_000 {
+        let leaf = index.leaf(leaves[rng.random_range(0..leaves.len())]);
+        // A box about a chunk's size, near the leaf's box.
+        let (low, high) = (leaf.aabb.mins, leaf.aabb.maxs);
+        let corner = Point::new(
+            rng.random_range(low.x - 0.3..high.x + 0.3),
+            rng.random_range(low.y - 0.3..high.y + 0.3),
+        );
+        let size = (rng.random_range(0.0..0.15), rng.random_range(0.0..0.15));
+        let aabb = Aabb::new(corner, Point::new(corner.x + size.0, corner.y + size.1));
+        let d = rng.random_range(0.0..0.2);
+        tried += 1;
+        if leaf.box_within(index, &aabb, d) {
+            continue;
+        }
+        passed_over += 1;
+        let inside = |rng: &mut rand_chacha::ChaCha8Rng| {
+            Point::new(
+                rng.random_range(aabb.mins.x..=aabb.maxs.x),
+                rng.random_range(aabb.mins.y..=aabb.maxs.y),
+            )
+        };
+        // The box's corners among the segments' ends, where the box comes nearest.
+        let corners = [
+            aabb.mins,
+            aabb.maxs,
+            Point::new(aabb.mins.x, aabb.maxs.y),
+            Point::new(aabb.maxs.x, aabb.mins.y),
+        ];
+        for k in 0..12 {
+            let a = corners.get(k).copied().unwrap_or_else(|| inside(&mut rng));
+            let b = inside(&mut rng);
+            let distance = leaf.distance_to_segment(index, &a, &b);
+            assert!(
+                distance > d,
+                "{aabb:?} passed over at {d}, but {a:?}-{b:?} is {distance} from leaf {leaf:?}"
+            );
+        }
+    }
+    // The test means something only if boxes are passed over often.
+    assert!(passed_over * 10 > tried, "{passed_over} of {tried}");
+}

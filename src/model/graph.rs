@@ -91,13 +91,20 @@ impl ShapeModel for GraphModel {
     }
 
     /// A point is `(L u, delta f1(u) + tan(phi) L f2(u))` for its `u = x / L`. Over the
-    /// change it moves at most `|dL| + |d delta| (max f1 = 1) + (L |d tan phi| + |tan phi|
-    /// |dL|) max|f2|`. Along it `|delta| <= delta_m` and `|phi| <= phi_m` (the larger
-    /// ends: both change linearly), so `|d tan phi| <= |dphi| (1 + tan^2 phi_m)`. For an
-    /// inextensible object the span follows from `arc(L, delta, s) = length`:
-    /// `|d arc / d delta| <= integral |f1'| = 1`, `|d arc / ds| <= L integral |f2'|`, and
-    /// `d arc / dL >= (length - |delta|) / L` by convexity, so `|dL| <= (|d delta| +
-    /// length integral |f2'| |ds|) length / (length - delta_m)`. The reach is the arc
+    /// change its x moves at most `|dL|` and its y at most `|d delta| (max f1 = 1) + (L |d
+    /// tan phi| + |tan phi| |dL|) max|f2|`, so the point at most the hypotenuse of the
+    /// two. Along it `|delta| <= delta_m` and `|phi| <= phi_m` (the larger ends: both
+    /// change linearly), so `|d tan phi| <= |dphi| (1 + tan^2 phi_m)`.
+    ///
+    /// For an inextensible object the span follows from `arc(L, delta, s) = length`, with
+    /// `arc = integral sqrt(L^2 + p^2) du` and `p = delta f1' + s L f2'`: `d arc / d delta
+    /// = integral f1' p / r` and `d arc / ds = integral L f2' p / r` (`r` the root), where
+    /// `|p| / r <= sigma = P / sqrt(L_lo^2 + P^2)`, `P = delta_m max|f1'| + tan(phi_m)
+    /// length` (`max|f2'| = 1`, `L <= length`) and `L_lo = (length - delta_m) / (1 +
+    /// tan(phi_m) integral |f2'|)` (from `length <= L + |delta| + |s| L integral |f2'|`).
+    /// With `integral |f1'| = 1` and `d arc / dL >= (length - |delta|) / L` by convexity,
+    /// `|dL| <= sigma (|d delta| + length integral |f2'| |ds|) length / (length -
+    /// delta_m)`: a nearly straight object barely changes its span. The reach is the arc
     /// length, or `L + delta_m + tan(phi_m) L max|f2|` when extensible.
     /// (`tests/motion_validity.rs` checks the bound against dense sampling.)
     #[inline]
@@ -107,18 +114,22 @@ impl ShapeModel for GraphModel {
         let delta_max = a.delta.abs().max(b.delta.abs());
         let slope_max = a.phi.abs().max(b.phi.abs()).tan();
         let d_slope = (b.phi - a.phi).abs() * (1.0 + slope_max * slope_max);
-        let (f2_max, f2_variation) = self.beam.model().slope_basis_bounds();
+        let model = self.beam.model();
+        let (f2_max, f2_variation) = model.slope_basis_bounds();
         let (reach, d_span) = if self.beam.extensible() {
             (l + delta_max + slope_max * l * f2_max, 0.0)
         } else {
+            let p_max = delta_max * model.max_deflection_basis_slope() + slope_max * l;
+            let span_low = (l - delta_max) / (1.0 + slope_max * f2_variation);
+            let sigma = p_max / span_low.hypot(p_max);
             (
                 l,
-                (d_delta + l * f2_variation * d_slope) * l / (l - delta_max),
+                sigma * (d_delta + l * f2_variation * d_slope) * l / (l - delta_max),
             )
         };
         MotionBound {
             reach,
-            travel: d_span + d_delta + (l * d_slope + slope_max * d_span) * f2_max,
+            travel: d_span.hypot(d_delta + (l * d_slope + slope_max * d_span) * f2_max),
         }
     }
 
@@ -139,5 +150,90 @@ impl ShapeModel for GraphModel {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Pure deformation changes (the clamp fixed, so local and world displacements are
+    /// the same), up to the ranges' limits, for both models and both span rules: no
+    /// sample of a dense sampling moves farther than the travel bound over any part.
+    #[test]
+    fn the_travel_bound_holds_for_deformation_changes_up_to_the_range_limits() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let (mut ratio, mut parts) = (0.0, 0);
+        for model in BeamModel::ALL {
+            for (length, extensible) in [(1.0, false), (0.8, false), (1.3, true)] {
+                let graph = GraphModel::new(model, length, extensible, 257).unwrap();
+                let at = |delta: f64, phi: f64| Config {
+                    x: 0.3,
+                    y: -0.2,
+                    theta: 0.7,
+                    span: length,
+                    delta,
+                    phi,
+                };
+                for _ in 0..150 {
+                    let limit = rng.random_range(0.3..0.95) * length;
+                    let slope = rng.random_range(0.3..1.45);
+                    let a = at(
+                        rng.random_range(-limit..limit),
+                        rng.random_range(-slope..slope),
+                    );
+                    // Long changes, and the short ones certification takes steps over.
+                    let reach = if rng.random_bool(0.5) { 1.0 } else { 0.05 };
+                    let b = at(
+                        (a.delta + rng.random_range(-reach..reach) * limit).clamp(-limit, limit),
+                        (a.phi + rng.random_range(-reach..reach) * slope).clamp(-slope, slope),
+                    );
+                    let steps = 200;
+                    let lerp = |t: f64| {
+                        at(
+                            a.delta + t * (b.delta - a.delta),
+                            a.phi + t * (b.phi - a.phi),
+                        )
+                    };
+                    let curves: Vec<Vec<Point>> = (0..=steps)
+                        .map(|k| {
+                            let mut points = Vec::new();
+                            graph
+                                .sample_into(&lerp(k as f64 / steps as f64), &mut points)
+                                .unwrap();
+                            points
+                        })
+                        .collect();
+                    let (i, j) = (rng.random_range(0..steps / 2), steps);
+                    for (i, j) in [(0, steps), (i, j), (i, i + 1 + i / 3)] {
+                        let bound = graph
+                            .motion_bound(
+                                &lerp(i as f64 / steps as f64),
+                                &lerp(j as f64 / steps as f64),
+                            )
+                            .travel;
+                        let moved = (i..=j)
+                            .flat_map(|k| curves[i].iter().zip(&curves[k]))
+                            .map(|(p, q)| (p - q).norm())
+                            .fold(0.0, f64::max);
+                        assert!(
+                            moved <= bound * (1.0 + 1e-9) + 1e-15,
+                            "{model} length {length} extensible {extensible}: {a:?} -> {b:?} \
+                             part [{i}, {j}] moved {moved} > {bound}"
+                        );
+                        if moved > 0.0 {
+                            ratio += bound / moved;
+                            parts += 1;
+                        }
+                    }
+                }
+            }
+        }
+        println!(
+            "travel bound / largest move, mean over {parts} parts: {:.2}",
+            ratio / parts as f64
+        );
     }
 }

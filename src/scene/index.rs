@@ -252,6 +252,43 @@ impl Leaf {
         }
     }
 
+    /// Whether some point of `aabb` may come within `d` of the leaf: `false` only when none
+    /// does. Tighter than the leaf's box for a circle (its corners), a convex polygon (its
+    /// edges' lines) and a lone edge (its line), so that whole chunks of a curve beside
+    /// an obstacle are passed over before their segments are looked at.
+    #[inline]
+    pub fn box_within(&self, index: &ObstacleIndex, aabb: &Aabb, d: f64) -> bool {
+        let center = aabb.center();
+        let half = aabb.half_extents();
+        match &self.shape {
+            Shape::Circle { center: c, radius } => {
+                let gap = (c - center).abs() - half;
+                let (gx, gy) = (gap.x.max(0.0), gap.y.max(0.0));
+                gx * gx + gy * gy <= (radius + d) * (radius + d)
+            }
+            Shape::Convex { normals, .. } => normals
+                .iter()
+                .all(|(n, c)| n.dot(&center.coords) - n.abs().dot(&half) <= c + d),
+            // A run of edges has a tight box by construction; a lone edge may be long and
+            // at an angle: its line, scaled by its length, against the box's extent
+            // across it (the leaf's box already met `aabb`).
+            &Shape::Edges {
+                polygon,
+                first,
+                count: 1,
+            } => {
+                let v = &index.polygons[polygon].vertices;
+                let (p, q) = (&v[first], &v[(first + 1) % v.len()]);
+                let e = q - p;
+                let across = e.perp(&(center - p));
+                let spread = e.y.abs() * half.x + e.x.abs() * half.y;
+                let beyond = across.abs() - spread;
+                beyond <= 0.0 || beyond * beyond <= d * d * e.norm_squared()
+            }
+            Shape::Edges { .. } => true,
+        }
+    }
+
     /// Whether the segment `ab` comes within `d` of the leaf (as
     /// [`Leaf::distance_to_segment`] `<= d`, and cheaper: most segments near a leaf's box
     /// are told apart by a separating axis, without distances).

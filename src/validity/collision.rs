@@ -6,7 +6,7 @@ use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 
 use super::Invalidity;
 use crate::geometry::Point;
-use crate::scene::{ObstacleIndex, Scene};
+use crate::scene::{Leaf, ObstacleIndex, Scene};
 use crate::space::Workspace;
 
 /// Segments per bounding box of the curve.
@@ -81,14 +81,24 @@ impl<'s> Collider<'s> {
     fn boxes(&mut self, world: &[Point]) -> Aabb {
         self.chunks.clear();
         let last = world.len() - 1;
-        self.chunks.extend(
-            (0..last)
-                .step_by(CHUNK)
-                .map(|first| chunk_box(&world[first..=(first + CHUNK).min(last)])),
-        );
-        self.chunks[1..]
-            .iter()
-            .fold(self.chunks[0], |all, chunk| all.merged(chunk))
+        // Whole chunks as fixed-length arrays, so that their loops unroll: the per-chunk
+        // overhead of a loop of unknown length was most of this function's cost.
+        let whole = last / CHUNK;
+        let mut all = Aabb::new_invalid();
+        for c in 0..whole {
+            let points: &[Point; CHUNK + 1] = world[c * CHUNK..=(c + 1) * CHUNK]
+                .try_into()
+                .expect("CHUNK + 1 points");
+            let chunk = chunk_box(points);
+            all = all.merged(&chunk);
+            self.chunks.push(chunk);
+        }
+        if whole * CHUNK < last {
+            let chunk = chunk_box(&world[whole * CHUNK..]);
+            all = all.merged(&chunk);
+            self.chunks.push(chunk);
+        }
+        all
     }
 
     /// Whether the polyline `world` keeps clearance > `required` from the bounds and the
@@ -108,7 +118,7 @@ impl<'s> Collider<'s> {
     fn first_collision(&self, world: &[Point], query: &Aabb, required: f64) -> Option<usize> {
         self.index.leaves_meeting(query).find(|&leaf| {
             let leaf = self.index.leaf(leaf);
-            self.segments_near(world, &leaf.aabb, required)
+            self.segments_near(world, leaf, required)
                 .any(|(a, b)| leaf.within(self.index, a, b, required))
         })
     }
@@ -117,7 +127,7 @@ impl<'s> Collider<'s> {
     fn collision(&self, world: &[Point], leaf: usize, required: f64) -> Invalidity {
         let leaf = self.index.leaf(leaf);
         let clearance = self
-            .segments_near(world, &leaf.aabb, required)
+            .segments_near(world, leaf, required)
             .map(|(a, b)| leaf.distance_to_segment(self.index, a, b))
             .fold(f64::INFINITY, f64::min);
         Invalidity::Collision {
@@ -127,19 +137,23 @@ impl<'s> Collider<'s> {
         }
     }
 
-    /// The segments of `world` whose boxes come within `distance` of `bounds`.
+    /// The segments of `world` whose boxes come within `distance` of `leaf`'s box, in
+    /// chunks whose boxes may come within `distance` of the leaf itself.
     fn segments_near<'w>(
         &'w self,
         world: &'w [Point],
-        bounds: &'w Aabb,
+        leaf: &'w Leaf,
         distance: f64,
     ) -> impl Iterator<Item = (&'w Point, &'w Point)> + 'w {
+        let bounds = &leaf.aabb;
         let near = bounds.loosened(distance);
         let last = world.len() - 1;
         self.chunks
             .iter()
             .enumerate()
-            .filter(move |(_, chunk)| chunk.intersects(&near))
+            .filter(move |(_, chunk)| {
+                chunk.intersects(&near) && leaf.box_within(self.index, chunk, distance)
+            })
             .flat_map(move |(c, _)| c * CHUNK..(c * CHUNK + CHUNK).min(last))
             .map(move |i| (&world[i], &world[i + 1]))
             .filter(move |(a, b)| box_gap_sq(&a.inf(b), &a.sup(b), bounds) <= distance * distance)
@@ -167,13 +181,16 @@ impl<'s> Collider<'s> {
             // Nearest chunks first, so that the closest distance found shrinks early and
             // the rest of the curve is passed over on box distances alone.
             order.clear();
+            let reach = required + margin;
             order.extend(
                 self.chunks
                     .iter()
-                    .map(|chunk| box_gap_sq(&chunk.mins, &chunk.maxs, bounds))
+                    .map(|chunk| (box_gap_sq(&chunk.mins, &chunk.maxs, bounds), chunk))
                     .enumerate()
-                    .filter(|&(_, gap)| gap <= (required + margin).powi(2))
-                    .map(|(c, gap)| (gap, c)),
+                    .filter(|&(_, (gap, chunk))| {
+                        gap <= reach * reach && leaf.box_within(self.index, chunk, reach)
+                    })
+                    .map(|(c, (gap, _))| (gap, c)),
             );
             order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let mut closest = f64::INFINITY;
@@ -213,7 +230,7 @@ impl<'s> Collider<'s> {
 /// The box of `points` (not empty, all finite). On x86-64 both coordinates at once in
 /// SSE2 (`minpd`/`maxpd` are the scalar loop's comparisons, so the box is the same bit for
 /// bit): a tenth of a state check went to this loop.
-#[inline]
+#[inline(always)]
 fn chunk_box(points: &[Point]) -> Aabb {
     #[cfg(target_arch = "x86_64")]
     // SAFETY: SSE2 is part of every x86-64 processor (the target's baseline).
@@ -224,6 +241,7 @@ fn chunk_box(points: &[Point]) -> Aabb {
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "sse2")]
+#[inline]
 fn chunk_box_sse2(points: &[Point]) -> Aabb {
     use std::arch::x86_64::{_mm_max_pd, _mm_min_pd, _mm_set_pd, _mm_storeu_pd};
     let lanes = |p: &Point| _mm_set_pd(p.y, p.x);
