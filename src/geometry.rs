@@ -6,8 +6,16 @@ use std::f64::consts::{PI, TAU};
 pub type Point = nalgebra::Point2<f64>;
 
 /// `angle` wrapped into `[-pi, pi)`.
+#[inline]
 pub fn wrap_angle(angle: f64) -> f64 {
-    (angle + PI).rem_euclid(TAU) - PI
+    let shifted = angle + PI;
+    // `rem_euclid` returns a value already in `[0, 2 pi)` unchanged: the same result
+    // without its `fmod` call, which interpolation makes twice per state.
+    if (0.0..TAU).contains(&shifted) {
+        shifted - PI
+    } else {
+        shifted.rem_euclid(TAU) - PI
+    }
 }
 
 /// `local` placed in the world by the frame at `(x, y)` turned by the angle whose sine
@@ -100,4 +108,40 @@ pub fn segment_segment_distance_sq(a: &Point, b: &Point, c: &Point, d: &Point) -
         .min(point_segment_distance_sq(b, c, d))
         .min(point_segment_distance_sq(c, a, b))
         .min(point_segment_distance_sq(d, a, b))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The fast path gives `rem_euclid`'s result bit for bit, at the range's ends, around
+    /// them and far from them.
+    #[test]
+    fn wrap_angle_is_the_euclidean_remainder_bit_for_bit() {
+        let reference = |angle: f64| (angle + PI).rem_euclid(TAU) - PI;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+        let edges = [
+            0.0,
+            -0.0,
+            PI,
+            -PI,
+            TAU,
+            -TAU,
+            3.0 * PI,
+            -3.0 * PI,
+            1e-300,
+            1e9,
+        ];
+        let near = edges.iter().flat_map(|&e| [e, e.next_up(), e.next_down()]);
+        let random = (0..100_000).map(|_| rng.random_range(-20.0..20.0));
+        for angle in near.chain(random) {
+            assert_eq!(
+                wrap_angle(angle).to_bits(),
+                reference(angle).to_bits(),
+                "{angle:e}"
+            );
+        }
+        assert!(wrap_angle(f64::NAN).is_nan());
+    }
 }

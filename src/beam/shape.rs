@@ -419,7 +419,9 @@ impl SpanTable {
             (delta + DELTA_EDGE) / TABLE_STEP,
             (phi + PHI_EDGE) / TABLE_STEP,
         );
-        let (i, j) = (u.floor() as usize, v.floor() as usize);
+        // `u` and `v` are positive here: truncation is their floor (without the libm call
+        // that `floor` is on x86-64's baseline, which has no rounding instruction).
+        let (i, j) = (u as usize, v as usize);
         let (wu, wv) = (cubic_weights(u - i as f64), cubic_weights(v - j as f64));
         let mut span = 0.0;
         for (a, wa) in wu.iter().enumerate() {
