@@ -2,6 +2,8 @@
 
 use std::f64::consts::{PI, TAU};
 
+use parry2d_f64::bounding_volume::Aabb;
+
 /// A point of the plane, in whichever frame the caller works in.
 pub type Point = nalgebra::Point2<f64>;
 
@@ -16,6 +18,15 @@ pub fn wrap_angle(angle: f64) -> f64 {
     } else {
         shifted.rem_euclid(TAU) - PI
     }
+}
+
+/// Squared Euclidean distance between the box `[mins, maxs]` and `b` (0 when they overlap):
+/// no point of one is nearer the other. Squared, as the hot loop only compares it.
+#[inline]
+pub fn box_gap_sq(mins: &Point, maxs: &Point, b: &Aabb) -> f64 {
+    let dx = (mins.x - b.maxs.x).max(b.mins.x - maxs.x).max(0.0);
+    let dy = (mins.y - b.maxs.y).max(b.mins.y - maxs.y).max(0.0);
+    dx * dx + dy * dy
 }
 
 /// `local` placed in the world by the frame at `(x, y)` turned by the angle whose sine

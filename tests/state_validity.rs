@@ -195,6 +195,11 @@ fn coarse_samples_never_pass_a_curve_the_fine_check_rejects() {
     );
 }
 
+/// A circle, a rotated rectangle and a small convex polygon (one leaf each).
+const ROUND_AND_CONVEX: &str = "[[obstacles]]\ncircle = { center = [1.0, 1.0], radius = 0.3 }\n\
+     [[obstacles]]\nrectangle = { center = [3.0, 1.0], half_extents = [0.4, 0.2], angle = 0.7 }\n\
+     [[obstacles]]\npolygon = [[1.0, 2.0], [1.5, 1.8], [2.0, 2.2], [1.4, 2.6]]\n";
+
 /// A polygon with `n` vertices on a wavy circle (non-convex when `wave > 0`).
 fn wavy_polygon(center: (f64, f64), radius: f64, n: usize, wave: f64) -> String {
     let vertices: Vec<String> = (0..n)
@@ -251,10 +256,7 @@ fn margins_match_parry_distances() {
         })
         .collect();
     let obstacles = format!(
-        "[[obstacles]]\ncircle = {{ center = [1.0, 1.0], radius = 0.3 }}\n\
-         [[obstacles]]\nrectangle = {{ center = [3.0, 1.0], half_extents = [0.4, 0.2], angle = 0.7 }}\n\
-         [[obstacles]]\npolygon = [[1.0, 2.0], [1.5, 1.8], [2.0, 2.2], [1.4, 2.6]]\n\
-         [[obstacles]]\npolygon = [[2.5, 2.0], [3.5, 2.0], [3.5, 2.8], [3.3, 2.8], [3.3, 2.2], [2.7, 2.2], [2.7, 2.8], [2.5, 2.8]]\n\
+        "{ROUND_AND_CONVEX}[[obstacles]]\npolygon = [[2.5, 2.0], [3.5, 2.0], [3.5, 2.8], [3.3, 2.8], [3.3, 2.2], [2.7, 2.2], [2.7, 2.8], [2.5, 2.8]]\n\
          [[obstacles]]\npolygon = [[0.2, 0.1], [1.2, 0.1], [1.2, 0.3], [1.0, 0.3], [1.0, 0.6], [0.9, 0.6], [0.9, 0.3], [0.6, 0.3], [0.6, 0.6], [0.5, 0.6], [0.5, 0.3], [0.2, 0.3], [0.2, 0.2]]\n\
          [[obstacles]]\npolygon = [{}]\n{}{}",
         star.join(", "),
@@ -348,10 +350,7 @@ fn margins_match_parry_distances() {
 fn a_box_said_to_be_farther_than_d_from_a_leaf_holds_no_segment_within_d() {
     use parry2d_f64::bounding_volume::Aabb;
     let obstacles = format!(
-        "[[obstacles]]\ncircle = {{ center = [1.0, 1.0], radius = 0.3 }}\n\
-         [[obstacles]]\nrectangle = {{ center = [3.0, 1.0], half_extents = [0.4, 0.2], angle = 0.7 }}\n\
-         [[obstacles]]\npolygon = [[1.0, 2.0], [1.5, 1.8], [2.0, 2.2], [1.4, 2.6]]\n\
-         [[obstacles]]\npolygon = [[1.576899, 0.378129], [2.54224, 0.905497], [1.823101, 2.221871], [1.48962, 2.039689], [1.551945, 1.925604], [1.727462, 2.021489], [2.312361, 0.950838], [1.66295, 0.596063], [1.078051, 1.666714], [1.253567, 1.762599], [1.191242, 1.876685], [0.85776, 1.694503]]\n{}",
+        "{ROUND_AND_CONVEX}[[obstacles]]\npolygon = [[1.576899, 0.378129], [2.54224, 0.905497], [1.823101, 2.221871], [1.48962, 2.039689], [1.551945, 1.925604], [1.727462, 2.021489], [2.312361, 0.950838], [1.66295, 0.596063], [1.078051, 1.666714], [1.253567, 1.762599], [1.191242, 1.876685], [0.85776, 1.694503]]\n{}",
         wavy_polygon((0.4, 2.5), 0.3, 170, 0.15)
     );
     let scene = scene("", &obstacles);

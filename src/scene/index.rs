@@ -15,8 +15,8 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use super::{Obstacle, ObstacleKind};
 use crate::geometry::{
-    Point, convex_contains, is_convex, point_segment_distance_sq, segment_segment_distance_sq,
-    segments_touch,
+    Point, box_gap_sq, convex_contains, is_convex, point_segment_distance_sq,
+    segment_segment_distance_sq, segments_touch,
 };
 
 /// Most boundary edges per leaf of a large polygon. A run of edges takes the next one
@@ -258,13 +258,10 @@ impl Leaf {
     /// an obstacle are passed over before their segments are looked at.
     #[inline]
     pub fn box_within(&self, index: &ObstacleIndex, aabb: &Aabb, d: f64) -> bool {
-        let center = aabb.center();
-        let half = aabb.half_extents();
+        let (center, half) = (aabb.center(), aabb.half_extents());
         match &self.shape {
             Shape::Circle { center: c, radius } => {
-                let gap = (c - center).abs() - half;
-                let (gx, gy) = (gap.x.max(0.0), gap.y.max(0.0));
-                gx * gx + gy * gy <= (radius + d) * (radius + d)
+                box_gap_sq(&aabb.mins, &aabb.maxs, &Aabb::new(*c, *c)) <= (radius + d).powi(2)
             }
             Shape::Convex { normals, .. } => normals
                 .iter()

@@ -5,7 +5,7 @@
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 
 use super::Invalidity;
-use crate::geometry::Point;
+use crate::geometry::{Point, box_gap_sq};
 use crate::scene::{Leaf, ObstacleIndex, Scene};
 use crate::space::Workspace;
 
@@ -182,16 +182,11 @@ impl<'s> Collider<'s> {
             // the rest of the curve is passed over on box distances alone.
             order.clear();
             let reach = required + margin;
-            order.extend(
-                self.chunks
-                    .iter()
-                    .map(|chunk| (box_gap_sq(&chunk.mins, &chunk.maxs, bounds), chunk))
-                    .enumerate()
-                    .filter(|&(_, (gap, chunk))| {
-                        gap <= reach * reach && leaf.box_within(self.index, chunk, reach)
-                    })
-                    .map(|(c, (gap, _))| (gap, c)),
-            );
+            order.extend(self.chunks.iter().enumerate().filter_map(|(c, chunk)| {
+                let gap = box_gap_sq(&chunk.mins, &chunk.maxs, bounds);
+                (gap <= reach * reach && leaf.box_within(self.index, chunk, reach))
+                    .then_some((gap, c))
+            }));
             order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let mut closest = f64::INFINITY;
             for &(gap, c) in &order {
@@ -298,15 +293,6 @@ fn bounds_margin(w: &Workspace, curve: &Aabb, required: f64) -> Result<f64, Inva
             required,
         })
     }
-}
-
-/// Squared Euclidean distance between the box `[mins, maxs]` and `b` (0 when they overlap):
-/// no point of one is nearer the other. Squared, as the hot loop only compares it.
-#[inline]
-fn box_gap_sq(mins: &Point, maxs: &Point, b: &Aabb) -> f64 {
-    let dx = (mins.x - b.maxs.x).max(b.mins.x - maxs.x).max(0.0);
-    let dy = (mins.y - b.maxs.y).max(b.mins.y - maxs.y).max(0.0);
-    dx * dx + dy * dy
 }
 
 #[cfg(test)]
