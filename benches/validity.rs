@@ -4,9 +4,8 @@ use std::hint::black_box;
 use std::path::Path;
 
 use beamplan::scene::Scene;
-use beamplan::settings::MotionCheck;
 use beamplan::space::{Config, StateSpace};
-use beamplan::validity::{Validity, ValidityChecker};
+use beamplan::validity::Validity;
 use criterion::{Bencher, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -37,7 +36,7 @@ fn field(n: usize) -> Scene {
 }
 
 /// Checks `queries` in turn, one per iteration.
-fn check_in_turn(b: &mut Bencher, checker: &mut ValidityChecker, queries: &[Config]) {
+fn check_in_turn(b: &mut Bencher, checker: &mut impl Validity, queries: &[Config]) {
     let mut i = 0;
     b.iter(|| {
         i += 1;
@@ -46,7 +45,7 @@ fn check_in_turn(b: &mut Bencher, checker: &mut ValidityChecker, queries: &[Conf
 }
 
 fn states(scene: &Scene, count: usize) -> Vec<Config> {
-    let space = scene.space();
+    let space = scene.space;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     (0..count).map(|_| space.sample(&mut rng)).collect()
 }
@@ -57,7 +56,7 @@ fn state_check(c: &mut Criterion) {
     for n in [1, 4, 10, 20, 100, 1000] {
         let scene = field(n);
         let queries = states(&scene, 512);
-        let mut checker = ValidityChecker::new(&scene).unwrap();
+        let mut checker = scene.discrete_checker();
         group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
             check_in_turn(b, &mut checker, queries.as_slice())
         });
@@ -65,11 +64,21 @@ fn state_check(c: &mut Criterion) {
     group.finish();
 }
 
+/// A checker's motion check as a closure: whether the motion is valid, and the states
+/// per motion checked so far.
+fn counted<V: Validity>(mut checker: V) -> impl FnMut(&Config, &Config) -> (bool, f64) {
+    move |a, b| {
+        let valid = checker.check_motion(a, b);
+        let counts = checker.counts();
+        (valid, counts.states as f64 / counts.motions as f64)
+    }
+}
+
 fn motion_check(c: &mut Criterion) {
     let mut group = c.benchmark_group("validity/motion");
     let scene = field(20);
-    let space = scene.space();
-    let mut probe = ValidityChecker::new(&scene).unwrap();
+    let space = scene.space;
+    let mut probe = scene.discrete_checker();
     let valid: Vec<Config> = states(&scene, 4000)
         .into_iter()
         .filter(|q| probe.check_state(q).is_ok())
@@ -79,23 +88,22 @@ fn motion_check(c: &mut Criterion) {
         .windows(2)
         .map(|w| (w[0], space.interpolate(&w[0], &w[1], 0.1)))
         .collect();
-    for mode in [MotionCheck::Discrete, MotionCheck::Certified] {
-        let mut checker = ValidityChecker::new(&scene)
-            .unwrap()
-            .with_motion_check(mode);
+    let mut bench = |name: &str, checker: &mut dyn FnMut(&Config, &Config) -> (bool, f64)| {
         let mut i = 0;
-        group.bench_function(format!("{mode:?}"), |b| {
+        let mut per_motion = 0.0;
+        group.bench_function(name, |b| {
             b.iter(|| {
                 i += 1;
                 let (a, q) = &motions[i % motions.len()];
-                black_box(checker.check_motion(a, q))
+                let (valid, states) = checker(a, q);
+                per_motion = states;
+                black_box(valid)
             })
         });
-        println!(
-            "{mode:?}: {:.1} states per motion",
-            checker.counts.states as f64 / checker.counts.motions as f64
-        );
-    }
+        println!("{name}: {per_motion:.1} states per motion");
+    };
+    bench("Discrete", &mut counted(scene.discrete_checker()));
+    bench("Certified", &mut counted(scene.certified_checker()));
     group.finish();
 }
 
@@ -109,7 +117,7 @@ fn non_convex_polygons(c: &mut Criterion) {
         ("nonconvex_trap", "scenes/nonconvex-trap.toml"),
     ] {
         let scene = Scene::load(Path::new(file)).unwrap();
-        let space = scene.space();
+        let space = scene.space;
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         let queries: Vec<Config> = (0..512)
             .map(|_| {
@@ -117,7 +125,7 @@ fn non_convex_polygons(c: &mut Criterion) {
                 space.interpolate(&scene.goal, &q, rng.random_range(0.0..0.3))
             })
             .collect();
-        let mut checker = ValidityChecker::new(&scene).unwrap();
+        let mut checker = scene.discrete_checker();
         c.bench_function(&format!("validity/state_{name}"), |b| {
             check_in_turn(b, &mut checker, &queries)
         });
@@ -142,7 +150,7 @@ fn elastica_state(c: &mut Criterion) {
         let text = text.replacen("[object]\n", &format!("[object]\n{extra}"), 1);
         let scene = Scene::parse(Path::new("hook-peg.toml"), &text).unwrap();
         let queries = states(&scene, 512);
-        let mut checker = ValidityChecker::new(&scene).unwrap();
+        let mut checker = scene.discrete_checker();
         group.bench_function(name, |b| check_in_turn(b, &mut checker, queries.as_slice()));
     }
     group.finish();
@@ -153,7 +161,7 @@ fn elastica_state(c: &mut Criterion) {
 fn held_state(c: &mut Criterion) {
     let scene = Scene::load(Path::new("scenes/held-transfer.toml")).unwrap();
     let queries = states(&scene, 512);
-    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut checker = scene.discrete_checker();
     let mut group = c.benchmark_group("validity/held");
     group.bench_function("state", |b| check_in_turn(b, &mut checker, &queries));
     group.finish();
@@ -172,7 +180,7 @@ fn contact_state(c: &mut Criterion) {
             Config::from_array([g.x + dx, g.y + dy, 0.0, 0.01 * dy, 0.0])
         })
         .collect();
-    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut checker = scene.discrete_checker();
     assert!(resting.iter().all(|q| checker.check_state(q).is_ok()));
     let mut group = c.benchmark_group("validity/contact");
     for (name, queries) in [("mixed", &mixed), ("resting", &resting)] {

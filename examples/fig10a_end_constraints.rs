@@ -19,7 +19,7 @@ use std::path::PathBuf;
 
 use beamplan::beam::{Beam, BeamModel, Spacing};
 use beamplan::model::BeamCurve;
-use beamplan::recording::{Recording, how_to_open};
+use beamplan::output::recording::{Recording, how_to_open};
 use chainfit::fit_to_end;
 
 const MODULES: usize = 11;

@@ -19,8 +19,8 @@
 
 use std::path::PathBuf;
 
-use beamplan::model::{ModelKind, ObjectModel, ShapeModel};
-use beamplan::recording::{Recording, how_to_open};
+use beamplan::model::{ModelKind, ObjectDescription, ObjectModel, ShapeModel};
+use beamplan::output::recording::{Recording, how_to_open};
 use beamplan::space::Config;
 use chainfit::fit_to_end;
 
@@ -42,7 +42,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ];
     println!("Fig. 10(b): {MODULES} modules, delta_F / L = 0.2, phi_F = 2.0, L = 1");
     for (name, kind, extensible, phi) in readings {
-        let model = ObjectModel::new(kind, 1.0, extensible, 64)?;
+        let model = ObjectModel::new(&ObjectDescription {
+            extensible,
+            ..ObjectDescription::new(kind, 1.0)
+        })?;
         let q = Config {
             x: 0.0,
             y: 0.0,

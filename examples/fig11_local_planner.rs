@@ -12,11 +12,11 @@
 
 use std::path::{Path, PathBuf};
 
-use beamplan::placement::world_curve;
-use beamplan::recording::{PlanLog, Recording, how_to_open};
+use beamplan::model::{ShapeModel, world_curve};
+use beamplan::output::recording::{PlanLog, Recording, how_to_open};
 use beamplan::scene::Scene;
 use beamplan::space::StateSpace;
-use beamplan::validity::ValidityChecker;
+use beamplan::validity::Certify;
 
 /// Intermediate configurations drawn between the two ends (the paper draws about this many).
 const INTERMEDIATE: usize = 7;
@@ -26,14 +26,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .nth(1)
         .map_or_else(|| PathBuf::from("fig11_local_planner.rrd"), PathBuf::from);
     let scene = Scene::load(Path::new("scenes/fig11-open.toml"))?;
-    let space = scene.space();
-    let beam = scene.model()?;
-    let beamplan::model::ObjectModel::Graph(graph) = &beam else {
-        return Err("the Fig. 11 scene's object is a beam model".into());
-    };
-    let mut checker = ValidityChecker::new(&scene)?;
+    let space = scene.space;
+    let beam = &scene.model;
+    let mut checker = scene.certified_checker();
     let recording = Recording::create(&path)?;
-    let log = PlanLog::new(recording.stream(), &beam);
+    let log = PlanLog::new(recording.stream(), beam);
     log.scene(&scene);
 
     let (start, goal) = (scene.start, scene.goal);
@@ -49,20 +46,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for i in 0..=INTERMEDIATE + 1 {
         let t = i as f64 / (INTERMEDIATE + 1) as f64;
         let q = space.interpolate(&start, &goal, t);
-        let shape = graph.beam().shape(q.delta, q.phi)?;
-        let margin = checker.margin(&q, f64::INFINITY)?;
+        let shape = beam.equilibrium(&q)?;
+        let margin = checker.states.margin(&q, f64::INFINITY)?;
         println!(
             "{t:>6.3} {:>8.4} {:>8.4} {:>8.4} {:>8.4} {:>8.4} {:>8.5} {:>8.4} {:>10.4}",
-            q.x,
-            q.y,
-            q.theta,
-            q.delta,
-            q.phi,
-            shape.span(),
-            shape.curvature_energy(),
-            margin
+            q.x, q.y, q.theta, q.delta, q.phi, shape.span, shape.energy, margin
         );
-        let curve: Vec<[f32; 2]> = world_curve(&beam, &q, 64)?
+        let curve: Vec<[f32; 2]> = world_curve(beam, &q, 64)?
             .iter()
             .map(|p| [p.x as f32, p.y as f32])
             .collect();

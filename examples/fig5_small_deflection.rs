@@ -11,7 +11,7 @@
 use std::path::PathBuf;
 
 use beamplan::beam::{Beam, BeamModel, Spacing};
-use beamplan::recording::{Recording, how_to_open};
+use beamplan::output::recording::{Recording, how_to_open};
 
 const LOADS: [f64; 4] = [0.05, 0.1, 0.15, 0.2];
 const SAMPLES: usize = 201;

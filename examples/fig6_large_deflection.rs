@@ -18,7 +18,7 @@
 use std::path::PathBuf;
 
 use beamplan::beam::{Beam, BeamModel, Spacing};
-use beamplan::recording::{Recording, how_to_open};
+use beamplan::output::recording::{Recording, how_to_open};
 use elastica::cantilever::{
     bisshopp_drucker_from_angle, paper_error, prb_from_angle, prb_from_load,
 };

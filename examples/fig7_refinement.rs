@@ -19,7 +19,7 @@ use std::f64::consts::FRAC_PI_3;
 use std::path::PathBuf;
 
 use beamplan::beam::{Beam, BeamModel, Spacing};
-use beamplan::recording::{Recording, how_to_open};
+use beamplan::output::recording::{Recording, how_to_open};
 use elastica::{DiscreteEnds, analytic_held, discrete_refinement, held};
 use nalgebra::Point2;
 

@@ -16,7 +16,7 @@
 
 use std::path::PathBuf;
 
-use beamplan::recording::{Recording, how_to_open};
+use beamplan::output::recording::{Recording, how_to_open};
 use beamplan_contacts::{Family, ObstacleSide, Shape, SupportedBeam};
 use nalgebra::Point2;
 

@@ -10,11 +10,10 @@
 
 use std::path::PathBuf;
 
-use beamplan::planning::{PlanRequest, plan_scene};
-use beamplan::recording::{PlanLog, Recording, how_to_open};
+use beamplan::output::recording::{PlanLog, Recording, how_to_open};
+use beamplan::planning::Algorithm;
+use beamplan::planning::PlanRequest;
 use beamplan::scene::Scene;
-use beamplan::settings::Algorithm;
-use beamplan::validity::recheck_path;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args_os().skip(1);
@@ -37,24 +36,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for algorithm in [Algorithm::RrtConnect, Algorithm::TwoStage] {
         let file = out_dir.join(format!("global_plan_{}.rrd", algorithm.name()));
         let recording = Recording::create(&file)?;
-        let model = scene.model()?;
-        let log = PlanLog::new(recording.stream(), &model);
+        let model = &scene.model;
+        let log = PlanLog::new(recording.stream(), model);
         log.scene(&scene);
         let mut search = log.search();
         let request = PlanRequest {
             algorithm,
-            ..PlanRequest::for_scene(&scene)
+            ..scene.request()
         };
-        let planned = plan_scene(&scene, &request, Some(&mut search))?;
+        let planned = scene.plan(&request, Some(&mut search))?;
         search.finish();
         let recheck = if planned.solved() {
             log.solution(
-                &scene.space(),
+                &scene.space,
                 &planned.raw,
                 &planned.path,
                 scene.planner.resolution,
             );
-            recheck_path(&scene, &planned.path, scene.planner.resolution / 10.0)
+            scene
+                .recheck_path(&planned.path, scene.planner.resolution / 10.0)
                 .map_or_else(|e| e.to_string(), |()| "ok".into())
         } else {
             "-".into()

@@ -1,8 +1,7 @@
-//! Plane geometry shared by every module: points and angles.
+//! Plane geometry shared by every layer: points, frames, angles, and the segment distances
+//! both the shape models (self-contact, pegs) and collision checks use.
 
 use std::f64::consts::{PI, TAU};
-
-use parry2d_f64::bounding_volume::Aabb;
 
 /// A point of the plane, in whichever frame the caller works in.
 pub type Point = nalgebra::Point2<f64>;
@@ -18,15 +17,6 @@ pub fn wrap_angle(angle: f64) -> f64 {
     } else {
         shifted.rem_euclid(TAU) - PI
     }
-}
-
-/// Squared Euclidean distance between the box `[mins, maxs]` and `b` (0 when they overlap):
-/// no point of one is nearer the other. Squared, as the hot loop only compares it.
-#[inline]
-pub fn box_gap_sq(mins: &Point, maxs: &Point, b: &Aabb) -> f64 {
-    let dx = (mins.x - b.maxs.x).max(b.mins.x - maxs.x).max(0.0);
-    let dy = (mins.y - b.maxs.y).max(b.mins.y - maxs.y).max(0.0);
-    dx * dx + dy * dy
 }
 
 /// `local` placed in the world by the frame at `(x, y)` turned by the angle whose sine
@@ -59,19 +49,6 @@ pub fn signed_area(v: &[Point]) -> f64 {
     0.5 * (0..n)
         .map(|i| cross(v[i].coords, v[(i + 1) % n].coords))
         .sum::<f64>()
-}
-
-/// Counter-clockwise `v` turns left (or goes straight) at every vertex.
-pub fn is_convex(v: &[Point]) -> bool {
-    let n = v.len();
-    (0..n).all(|i| cross(v[(i + 1) % n] - v[i], v[(i + 2) % n] - v[(i + 1) % n]) >= 0.0)
-}
-
-/// Whether `p` lies in the counter-clockwise convex polygon `v` (boundary included).
-#[inline]
-pub fn convex_contains(v: &[Point], p: &Point) -> bool {
-    let n = v.len();
-    (0..n).all(|i| cross(v[(i + 1) % n] - v[i], p - v[i]) >= 0.0)
 }
 
 /// Squared distance from `p` to the segment `ab`.

@@ -13,7 +13,7 @@ use proptest::prelude::*;
 use rand::SeedableRng;
 
 fn space() -> ConfigSpace {
-    shipped()[0].space()
+    shipped()[0].space
 }
 
 fn config() -> impl Strategy<Value = Config> {
@@ -93,7 +93,7 @@ fn theta_wraps_across_plus_minus_pi() {
 #[test]
 fn samples_stay_in_range_and_repeat_with_the_seed() {
     for scene in shipped() {
-        let s = scene.space();
+        let s = scene.space;
         let draw = |seed| {
             let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
             (0..500).map(|_| s.sample(&mut rng)).collect::<Vec<_>>()
@@ -101,10 +101,11 @@ fn samples_stay_in_range_and_repeat_with_the_seed() {
         let samples = draw(3);
         assert_eq!(samples, draw(3));
         for q in samples {
-            let w = scene.workspace;
+            let w = scene.problem.workspace;
             assert!(q.x >= w.min.x && q.x < w.max.x && q.y >= w.min.y && q.y < w.max.y);
             assert!((-PI..PI).contains(&q.theta));
-            assert!(scene.object.delta.contains(q.delta) && scene.object.phi.contains(q.phi));
+            let ranges = scene.space.deformation_ranges();
+            assert!(ranges.delta.contains(q.delta) && ranges.phi.contains(q.phi));
         }
     }
 }
@@ -148,7 +149,7 @@ proptest! {
         c in held_config(),
         t in 0.0..1.0f64,
     ) {
-        let s = common::scenes::shipped_named("parallel-grippers").space();
+        let s = common::scenes::shipped_named("parallel-grippers").space;
         let ab = s.distance(&a, &b);
         prop_assert_eq!(ab, s.distance(&b, &a));
         prop_assert!(s.distance(&a, &c) <= ab + s.distance(&b, &c) + 1e-12);

@@ -8,11 +8,11 @@ mod common;
 
 use std::path::Path;
 
-use beamplan::model::{ObjectModel, ShapeModel};
+use beamplan::model::ShapeModel;
+use beamplan::planning::Algorithm;
 use beamplan::scene::Scene;
-use beamplan::settings::Algorithm;
 use beamplan::space::Config;
-use beamplan::validity::{Invalidity, Validity, ValidityChecker};
+use beamplan::validity::{Invalidity, Validity};
 use common::command::{beamplan_in, scratch};
 use common::contact::recheck_contact_state;
 use common::scenes::{plan_first, shipped_named};
@@ -34,8 +34,8 @@ fn parse(text: &str) -> Result<Scene, String> {
 /// collision with obstacle `obstacle` (the goal needs the contact).
 fn assert_goal_collides_without_contact(text: &str, obstacle: usize) {
     let rigid = parse(&text.replace("\ncontact = true", "\n")).unwrap();
-    let why = ValidityChecker::new(&rigid)
-        .unwrap()
+    let why = rigid
+        .discrete_checker()
         .check_state(&rigid.goal)
         .unwrap_err();
     assert!(
@@ -59,12 +59,7 @@ fn the_draped_goal_exists_only_resting_on_the_peg() {
         "the peg below pushes up: {}",
         contact.reaction
     );
-    assert!(
-        ValidityChecker::new(&scene)
-            .unwrap()
-            .check_state(&scene.goal)
-            .is_ok()
-    );
+    assert!(scene.discrete_checker().check_state(&scene.goal).is_ok());
     // The same scene with the peg an ordinary obstacle: the goal's free cable cuts into it.
     assert_goal_collides_without_contact(&drape_text(|t| t), 2);
 }
@@ -79,7 +74,7 @@ fn rrt_connect_drapes_the_cable_on_nine_of_ten_seeds_through_valid_contact_state
             continue;
         }
         solved += 1;
-        let dense = beamplan::placement::densify(&scene.space(), &planned.path, 0.002);
+        let dense = beamplan::space::densify(&scene.space, &planned.path, 0.002);
         let mut resting = 0;
         for q in &dense {
             let rest = recheck_contact_state(&scene, q)
@@ -87,7 +82,8 @@ fn rrt_connect_drapes_the_cable_on_nine_of_ten_seeds_through_valid_contact_state
             resting += usize::from(rest.is_some());
         }
         assert!(resting > 0, "seed {seed}: no state rests on the peg");
-        beamplan::validity::recheck_path(&scene, &planned.path, scene.planner.resolution / 10.0)
+        scene
+            .recheck_path(&planned.path, scene.planner.resolution / 10.0)
             .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
     }
     assert!(solved >= 9, "{solved} of 10 seeds");
@@ -110,7 +106,7 @@ fn a_motion_through_the_peg_is_refused() {
     // under it (pushed down): both valid, but no continuous motion joins them.
     let scene = drape();
     let (above, below) = (pose(1.7, 1.0), pose(1.7, 0.86));
-    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut checker = scene.discrete_checker();
     for q in [above, below] {
         checker.check_state(&q).unwrap();
     }
@@ -128,11 +124,9 @@ fn contact_is_made_and_released_continuously() {
     // Lowered onto the peg from above: free, touching at zero reaction, then resting.
     let scene = drape();
     let (high, low) = (pose(1.7, 1.1), pose(1.7, 1.0));
-    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut checker = scene.discrete_checker();
     assert!(checker.check_motion(&high, &low) && checker.check_motion(&low, &high));
-    let ObjectModel::Contact(model) = scene.model().unwrap() else {
-        panic!("a contact scene")
-    };
+    let model = scene.model.contact_model().expect("a contact scene");
     let steps = 2000;
     let mut previous: Option<Vec<beamplan::geometry::Point>> = None;
     let mut reactions = Vec::new();
@@ -197,7 +191,7 @@ fn contact_keys_are_checked() {
                     "resolution = 0.01\nmotion_check = \"lazy\"",
                 )
             }),
-            "motions of an object resting on pegs cannot be certified",
+            "`planner.motion_check` cannot be \"lazy\": an object resting on pegs is checked discretely only",
         ),
         (
             drape_text(|t| t + "[robot]\nmodules = 8\n"),
@@ -213,7 +207,7 @@ fn contact_keys_are_checked() {
         t.replace("\ncontact = true", "\ncontact = false")
     }))
     .unwrap();
-    assert!(!matches!(rigid.model().unwrap(), ObjectModel::Contact(_)));
+    assert!(rigid.model.contact_model().is_none());
 }
 
 #[test]
@@ -288,11 +282,7 @@ fn a_curve_grazing_a_peg_between_samples_is_never_free_or_resting_inside_it() {
             let (dd, dp) = ((i % 20) as f64 - 10.0, (i / 20) as f64 - 10.0);
             let q = Config::from_array([0.0, 0.0, 0.0, delta + 2e-4 * dd, phi + 2e-4 * dp]);
             // A state the model refuses is fine; one it accepts must pass the recheck.
-            if ValidityChecker::new(&scene)
-                .unwrap()
-                .check_state(&q)
-                .is_ok()
-            {
+            if scene.discrete_checker().check_state(&q).is_ok() {
                 recheck_contact_state(&scene, &q)
                     .unwrap_or_else(|e| panic!("{center:?} {q:?}: {e}"));
                 checked += 1;
@@ -326,7 +316,7 @@ fn every_accepted_state_near_a_random_peg_passes_the_recheck() {
             );
             block_scene(center, half, angle)
         };
-        let mut checker = ValidityChecker::new(&scene).unwrap();
+        let mut checker = scene.discrete_checker();
         for _ in 0..100 {
             let q = Config::from_array([0.0, 0.0, 0.0, 1.2 * unit() - 0.6, 2.0 * unit() - 1.0]);
             if checker.check_state(&q).is_ok() {
@@ -383,13 +373,7 @@ fn a_cable_rests_on_a_table_that_reaches_past_its_free_end() {
             [0.5 * (reach - left), 0.1],
             0.0,
         );
-        assert!(
-            ValidityChecker::new(&scene)
-                .unwrap()
-                .check_state(&q)
-                .is_ok(),
-            "{reach}"
-        );
+        assert!(scene.discrete_checker().check_state(&q).is_ok(), "{reach}");
         let rest = recheck_contact_state(&scene, &q)
             .unwrap()
             .expect("rests on the table");

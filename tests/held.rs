@@ -8,10 +8,11 @@ mod common;
 
 use std::path::Path;
 
+use beamplan::model::Held;
 use beamplan::model::{HeldModel, ShapeError, ShapeModel};
-use beamplan::scene::{Held, Scene};
+use beamplan::scene::Scene;
 use beamplan::space::{Config, StateSpace};
-use beamplan::validity::{Invalidity, ValidityChecker};
+use beamplan::validity::Invalidity;
 use common::command::scratch;
 
 fn pose(span: f64, delta: f64, phi: f64) -> Config {
@@ -87,7 +88,7 @@ fn held_scenes_load_six_numbers_and_bad_keys_are_named() {
         (scene.goal.span, scene.goal.delta, scene.goal.phi),
         (0.5, 0.1, 0.2)
     );
-    let space = scene.space();
+    let space = scene.space;
     let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(3);
     for _ in 0..200 {
         let q = space.sample(&mut rng);
@@ -182,7 +183,7 @@ fn held_scenes_load_six_numbers_and_bad_keys_are_named() {
 #[test]
 fn unreachable_unstable_and_self_touching_states_are_invalid_with_the_reason() {
     let scene = held_scene(HELD_OBJECT, QUERY).unwrap();
-    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut checker = scene.state_checker();
     let at = |span, delta, phi| Config {
         x: 1.0,
         y: 1.0,
@@ -230,7 +231,7 @@ fn unreachable_unstable_and_self_touching_states_are_invalid_with_the_reason() {
         QUERY,
     )
     .unwrap();
-    let mut checker = ValidityChecker::new(&thick).unwrap();
+    let mut checker = thick.state_checker();
     let mut touching = 0;
     for k in 0..30 {
         if let Err(Invalidity::Shape(ShapeError::SelfContact {
@@ -324,7 +325,7 @@ fn the_held_model_is_the_crates_held_rod() {
 #[test]
 fn same_seed_same_held_path_for_every_planner() {
     let scene = common::scenes::shipped_named("parallel-grippers");
-    for algorithm in beamplan::settings::Algorithm::ALL {
+    for algorithm in beamplan::planning::Algorithm::ALL {
         let plan = |seed| common::scenes::plan_first(&scene, algorithm, seed);
         let (a, b) = (plan(2), plan(2));
         assert!(a.solved(), "{}", algorithm.name());

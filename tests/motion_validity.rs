@@ -3,11 +3,10 @@
 mod common;
 
 use beamplan::geometry::{Point, place};
-use beamplan::model::{ObjectModel, ShapeModel};
-use beamplan::scene::{Held, Scene};
-use beamplan::settings::MotionCheck;
+use beamplan::model::{Held, ObjectDescription, ObjectModel, ShapeModel};
+use beamplan::scene::Scene;
 use beamplan::space::{Config, ConfigSpace, StateSpace};
-use beamplan::validity::{Invalidity, Validity, ValidityChecker};
+use beamplan::validity::{CertifiedMotion, Certify, Invalidity, StateChecker, Validity};
 use common::scenes::shipped;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -15,7 +14,7 @@ use rand_chacha::ChaCha8Rng;
 /// A random motion of moderate length from a valid state.
 fn random_motion(
     space: &ConfigSpace,
-    checker: &mut ValidityChecker,
+    checker: &mut StateChecker<'_, &ObjectModel>,
     rng: &mut ChaCha8Rng,
 ) -> (Config, Config) {
     loop {
@@ -55,14 +54,16 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
     let (mut tightened, mut parts) = (0.0, 0);
     // A robot's chain has no displacement bound (`tests/robot.rs`), nor an object resting
     // on pegs (`tests/contact_planning.rs`).
-    for scene in shipped().into_iter().filter(Scene::motions_certifiable) {
-        let mut checker = ValidityChecker::new(&scene).unwrap();
+    for scene in shipped()
+        .into_iter()
+        .filter(|s| beamplan::model::motion_bounds(&s.model, &s.start).is_ok())
+    {
+        let mut checker = scene.state_checker();
+        let certified = CertifiedMotion::new(scene.space, scene.planner.resolution);
         // Unobstructed, so that the discrete check judges continuity alone.
         let open = Scene::parse(&scene.path, &free_of_obstacles(&scene)).unwrap();
-        let mut discrete = ValidityChecker::new(&open)
-            .unwrap()
-            .with_motion_check(MotionCheck::Discrete);
-        let space = scene.space();
+        let mut discrete = open.discrete_checker();
+        let space = scene.space;
         let o = &scene.object;
         // The elastica at the scene's own sample count (its branch may depend on it).
         let samples = if o.model == beamplan::model::ModelKind::Elastica {
@@ -71,9 +72,13 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
             33
         };
         let model = if o.held == Held::Both {
-            o.model().unwrap()
+            scene.model.clone()
         } else {
-            ObjectModel::new(o.model, o.length, o.extensible, samples).unwrap()
+            ObjectModel::new(&ObjectDescription {
+                samples,
+                ..ObjectDescription::new(o.model, o.length)
+            })
+            .unwrap()
         };
         // The elastica's bound is measured, not derived: give it more motions.
         let motions = if o.model == beamplan::model::ModelKind::Elastica {
@@ -97,7 +102,7 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
             // Parts [i, j] of the motion, the whole among them.
             let (i0, j0) = (rng.random_range(0..steps), steps);
             for (i, j) in [(0, steps), (i0, j0), (i0 / 2, i0 / 2 + 1 + i0 / 4)] {
-                let bound = checker.displacement_bound(&at(i), &at(j));
+                let bound = checker.displacement_bound(&at(i), &at(j)).unwrap();
                 let mut moved: f64 = 0.0;
                 for k in i..=j {
                     moved = moved.max(largest_move(&curves[i], &curves[k]));
@@ -123,7 +128,9 @@ fn displacement_bound_holds_along_random_motions_and_their_parts() {
                 );
                 // Certification's tighter bound of the part, from the state at its start.
                 let (ti, tj) = (i as f64 / steps as f64, j as f64 / steps as f64);
-                let tighter = checker.part_displacement_bound(&a, &b, ti, tj).unwrap();
+                let tighter = certified
+                    .part_displacement_bound(&mut checker, &a, &b, ti, tj)
+                    .unwrap();
                 assert!(
                     moved <= tighter * (1.0 + 1e-9) + 1e-15 && tighter <= bound,
                     "{}: part [{i}, {j}] moved {moved}, tighter bound {tighter} (plain {bound})",
@@ -173,13 +180,13 @@ fn free_of_obstacles(scene: &Scene) -> String {
 /// What a brute-force check at resolution / 20 says of the motion: the first invalid
 /// state's reason.
 fn brute_force(
-    checker: &mut ValidityChecker,
+    checker: &mut StateChecker<'_, &ObjectModel>,
     space: &ConfigSpace,
     a: &Config,
     b: &Config,
     resolution: f64,
 ) -> Result<(), Invalidity> {
-    let n = (checker.displacement_bound(a, b) / (resolution / 20.0))
+    let n = (checker.displacement_bound(a, b).unwrap() / (resolution / 20.0))
         .ceil()
         .max(1.0) as usize;
     (0..=n).try_for_each(|i| checker.check_state(&space.interpolate(a, b, i as f64 / n as f64)))
@@ -195,14 +202,15 @@ fn certified_motions_are_never_found_in_collision_by_brute_force() {
     let mut islands = 0;
     // A robot's motions are never certified (`tests/robot.rs`), nor those of an object
     // resting on pegs (`tests/contact_planning.rs`).
-    for scene in shipped().into_iter().filter(Scene::motions_certifiable) {
+    for scene in shipped()
+        .into_iter()
+        .filter(|s| beamplan::model::motion_bounds(&s.model, &s.start).is_ok())
+    {
         let resolution = scene.planner.resolution;
-        let space = scene.space();
-        let mut certified = ValidityChecker::new(&scene).unwrap();
-        let mut discrete = ValidityChecker::new(&scene)
-            .unwrap()
-            .with_motion_check(MotionCheck::Discrete);
-        let mut brute = ValidityChecker::new(&scene).unwrap();
+        let space = scene.space;
+        let mut certified = scene.certified_checker();
+        let mut discrete = scene.discrete_checker();
+        let mut brute = scene.state_checker();
         for _ in 0..60 {
             let (a, b) = random_motion(&space, &mut brute, &mut rng);
             let outcome = certified.certify(&a, &b);
@@ -293,9 +301,7 @@ resolution = 0.05
 #[test]
 fn a_wall_thinner_than_the_resolution_slips_past_discrete_checks_only() {
     let scene = thin_wall_scene();
-    let mut discrete = ValidityChecker::new(&scene)
-        .unwrap()
-        .with_motion_check(MotionCheck::Discrete);
+    let mut discrete = scene.discrete_checker();
     // From y = 1.5 to y = 2.02 + ...: find an end whose discrete states all miss the wall
     // at y = 2 (they are about 0.05 apart).
     let a = scene.start;
@@ -306,7 +312,7 @@ fn a_wall_thinner_than_the_resolution_slips_past_discrete_checks_only() {
         })
         .find(|b| discrete.check_state(b).is_ok() && discrete.check_motion(&a, b));
     let b = slipped.expect("some motion's states straddle the wall");
-    assert!(discrete.certify(&a, &b).is_err());
+    assert!(scene.certified_checker().certify(&a, &b).is_err());
 }
 
 /// An elastica motion through end conditions with no equilibrium has an infinite bound:
@@ -317,8 +323,8 @@ fn a_wall_thinner_than_the_resolution_slips_past_discrete_checks_only() {
 fn certify_ends_on_an_infinite_bound() {
     let text = "name = \"open\"\n[workspace]\nbounds = [[-5, -5], [5, 5]]\n[object]\nlength = 1\nmodel = \"elastica\"\ndelta = [-0.9, 0.9]\nphi = [-3, 3]\n[query]\nstart = [0, 0, 0, -0.85, 0.1]\ngoal = [0, 0, 0, -0.85, 0.1]\n";
     let scene = Scene::parse(std::path::Path::new("open.toml"), text).unwrap();
-    let model = scene.model().unwrap();
-    let space = scene.space();
+    let model = &scene.model;
+    let space = scene.space;
     let a = scene.start;
     // A valid end whose motion from `a` crosses end conditions with no equilibrium.
     let b = (0..40)
@@ -336,9 +342,9 @@ fn certify_ends_on_an_infinite_bound() {
                 })
         })
         .expect("a motion through a gap in the branch");
-    let mut checker = ValidityChecker::new(&scene).unwrap();
-    assert!(!checker.displacement_bound(&a, &b).is_finite());
+    let mut checker = scene.certified_checker();
+    assert!(checker.states.displacement_bound(&a, &b).is_none());
     assert!(checker.certify(&a, &b).is_err());
-    let fault = beamplan::validity::recheck_path(&scene, &[a, b, a], 0.001).unwrap_err();
+    let fault = scene.recheck_path(&[a, b, a], 0.001).unwrap_err();
     assert!(fault.to_string().contains("motion 0"), "{fault}");
 }

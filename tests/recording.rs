@@ -8,8 +8,8 @@ use std::path::Path;
 use std::process::Command;
 
 use beamplan::model::ChainModel;
-use beamplan::planning::{PlanRequest, plan_scene};
-use beamplan::recording::{PlanLog, entity};
+use beamplan::output::recording::{PlanLog, entity};
+use beamplan::planning::PlanRequest;
 use common::command::{beamplan_in, scratch};
 use common::scenes::shipped_named;
 use rerun::log::{Chunk, LogMsg};
@@ -39,21 +39,21 @@ fn record_with_chain(
     let (stream, storage) = rerun::RecordingStreamBuilder::new("beamplan-test")
         .memory()
         .unwrap();
-    let model = scene.model().unwrap();
+    let model = &scene.model;
     let robot = chain.map(|n| ChainModel::new(model.clone(), n, None).unwrap());
-    let log = PlanLog::new(&stream, &model).with_chain(robot.as_ref());
+    let log = PlanLog::new(&stream, model).with_chain(robot.as_ref());
     log.scene(&scene);
     let mut search = log.search();
     let request = PlanRequest {
         algorithm: planner.parse().unwrap(),
         first_solution: true,
-        ..PlanRequest::for_scene(&scene)
+        ..scene.request()
     };
-    let planned = plan_scene(&scene, &request, Some(&mut search)).unwrap();
+    let planned = scene.plan(&request, Some(&mut search)).unwrap();
     search.finish();
     assert!(planned.solved());
     log.solution(
-        &scene.space(),
+        &scene.space,
         &planned.raw,
         &planned.path,
         scene.planner.resolution,
@@ -142,14 +142,14 @@ fn observing_a_search_does_not_change_its_path() {
         let request = PlanRequest {
             algorithm: planner.parse().unwrap(),
             first_solution: true,
-            ..PlanRequest::for_scene(&scene)
+            ..scene.request()
         };
         let stream = rerun::RecordingStream::disabled();
-        let model = scene.model().unwrap();
-        let log = PlanLog::new(&stream, &model);
+        let model = &scene.model;
+        let log = PlanLog::new(&stream, model);
         let mut search = log.search();
-        let observed = plan_scene(&scene, &request, Some(&mut search)).unwrap();
-        let unobserved = plan_scene(&scene, &request, None).unwrap();
+        let observed = scene.plan(&request, Some(&mut search)).unwrap();
+        let unobserved = scene.plan(&request, None).unwrap();
         assert!(observed.solved(), "{planner}");
         assert_eq!(observed.path, unobserved.path, "{planner}");
         assert_eq!(observed.plan.path, unobserved.plan.path, "{planner}");

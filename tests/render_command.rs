@@ -4,9 +4,9 @@ mod common;
 
 use std::path::Path;
 
-use beamplan::planning::{PlanRequest, plan_scene};
-use beamplan::scene::Held;
-use beamplan::svg::{Style, render};
+use beamplan::model::Held;
+use beamplan::output::svg::{Style, render};
+use beamplan::planning::PlanRequest;
 use common::command::{beamplan_in, scratch};
 use common::scenes::shipped;
 
@@ -76,13 +76,13 @@ fn every_shipped_scene_renders_well_formed_with_its_obstacles_and_a_path() {
             .filter(|e| *e == "polygon" || *e == "circle")
             .count();
         // Each obstacle, plus the clamped-end dots of start and goal.
-        assert_eq!(shapes, scene.obstacles.len() + 2, "{}", scene.name);
+        assert_eq!(shapes, scene.problem.obstacles.len() + 2, "{}", scene.name);
 
         let request = PlanRequest {
             first_solution: true,
-            ..PlanRequest::for_scene(&scene)
+            ..scene.request()
         };
-        let planned = plan_scene(&scene, &request, None).unwrap();
+        let planned = scene.plan(&request, None).unwrap();
         assert!(planned.solved(), "{}", scene.name);
         let with_path = render(&scene, Some(&planned.path), Style { ghosts: 5 }).unwrap();
         let elements = well_formed(&with_path).unwrap_or_else(|e| panic!("{}: {e}", scene.name));

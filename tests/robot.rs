@@ -9,10 +9,11 @@ use std::path::Path;
 use beamplan::beam::{Beam, BeamModel};
 use beamplan::geometry::Point;
 use beamplan::model::BeamCurve;
-use beamplan::scene::{ObstacleKind, Scene};
-use beamplan::settings::{Algorithm, MotionCheck};
+use beamplan::planning::{Algorithm, MotionCheck};
+use beamplan::scene::Scene;
 use beamplan::space::{Config, StateSpace};
-use beamplan::validity::{Uncertified, ValidityChecker};
+use beamplan::validity::ObstacleKind;
+use beamplan::validity::{Certify, Uncertified, Validity};
 use chainfit::fit_to_end;
 use common::command::{beamplan_in, scratch};
 use common::scenes::{plan_first, shipped_named};
@@ -62,6 +63,7 @@ fn quads_meet(a: &[Point; 4], b: &[Point; 4]) -> bool {
 
 fn obstacle_quads(scene: &Scene) -> Vec<[Point; 4]> {
     scene
+        .problem
         .obstacles
         .iter()
         .map(|o| match &o.kind {
@@ -91,7 +93,7 @@ fn every_planner_plans_the_robot_through_the_windows() {
     assert_eq!(scene.planner.motion_check, MotionCheck::Discrete);
     let limit = scene.object.robot.unwrap().joint_limit.unwrap();
     let walls = obstacle_quads(&scene);
-    let space = scene.space();
+    let space = scene.space;
     for algorithm in Algorithm::ALL {
         let mut solved = 0;
         for seed in 0..4 {
@@ -112,7 +114,8 @@ fn every_planner_plans_the_robot_through_the_windows() {
                     for (k, m) in modules.iter().enumerate() {
                         assert!(
                             m.iter().all(|p| {
-                                let (lo, hi) = (scene.workspace.min, scene.workspace.max);
+                                let (lo, hi) =
+                                    (scene.problem.workspace.min, scene.problem.workspace.max);
                                 (lo.x..=hi.x).contains(&p.x) && (lo.y..=hi.y).contains(&p.y)
                             }),
                             "{name}: module {k} leaves the workspace at {q:?}"
@@ -137,7 +140,7 @@ fn every_planner_plans_the_robot_through_the_windows() {
 #[test]
 fn states_are_judged_on_the_fitted_chain() {
     let scene = shipped_named("robot-window");
-    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut checker = scene.certified_checker();
     let bent = Config {
         x: 0.5,
         y: 1.0,
@@ -265,7 +268,7 @@ fn bad_robot_tables_name_the_key() {
     }
     // A start whose chain breaks its joint limit is reported at check time, not a panic.
     let scene = parse("[robot]\nmodules = 11\njoint_limit = 0.01", "").unwrap();
-    let mut checker = ValidityChecker::new(&scene).unwrap();
+    let mut checker = scene.state_checker();
     let q = Config {
         delta: 0.3,
         phi: 0.5,

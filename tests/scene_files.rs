@@ -3,8 +3,8 @@
 
 use std::path::Path;
 
-use beamplan::scene::{Problem, Scene, SceneError};
-use beamplan::validity::ValidityChecker;
+use beamplan::scene::{BadValue, Scene, SceneError};
+use beamplan::validity::PolygonFault;
 
 const VALID: &str = r#"
 name = "test"
@@ -32,7 +32,7 @@ fn error_with(from: &str, to: &str) -> SceneError {
     parse(&VALID.replacen(from, to, 1)).expect_err(to)
 }
 
-fn assert_invalid<'a>(error: &'a SceneError, key: &str, line: usize) -> &'a Problem {
+fn assert_invalid<'a>(error: &'a SceneError, key: &str, line: usize) -> &'a BadValue {
     let message = error.to_string();
     match error {
         SceneError::Invalid {
@@ -65,7 +65,7 @@ fn every_shipped_scene_loads_with_a_valid_start_and_goal() {
                 "{} has no description",
                 path.display()
             );
-            let mut checker = ValidityChecker::new(&scene).unwrap();
+            let mut checker = scene.state_checker();
             for q in [scene.start, scene.goal] {
                 checker
                     .check_state(&q)
@@ -84,7 +84,7 @@ fn a_valid_scene_gets_its_defaults() {
     assert!(!scene.object.extensible);
     assert_eq!(scene.planner.algorithm.name(), "rrt-connect");
     assert_eq!(scene.planner.resolution, 0.01);
-    assert_eq!(scene.obstacles.len(), 1);
+    assert_eq!(scene.problem.obstacles.len(), 1);
 }
 
 #[test]
@@ -114,39 +114,39 @@ fn bad_values_are_typed_errors_at_their_line() {
     let e = error_with("radius = 0.3", "radius = -0.3");
     assert_eq!(
         assert_invalid(&e, "obstacles[0].circle.radius", 11),
-        &Problem::NotPositive(-0.3)
+        &BadValue::NotPositive(-0.3)
     );
     let e = error_with("radius = 0.01", "radius = -0.01");
     assert_eq!(
         assert_invalid(&e, "object.radius", 7),
-        &Problem::Negative(-0.01)
+        &BadValue::Negative(-0.01)
     );
     let e = error_with("length = 1.0", "length = 0.0");
     assert_eq!(
         assert_invalid(&e, "object.length", 6),
-        &Problem::NotPositive(0.0)
+        &BadValue::NotPositive(0.0)
     );
     let e = error_with("delta = [-0.5, 0.5]", "delta = [0.5, -0.5]");
     assert_eq!(
         assert_invalid(&e, "object.delta", 8),
-        &Problem::InvertedRange(0.5, -0.5)
+        &BadValue::InvertedRange(0.5, -0.5)
     );
     let e = error_with("[4.0, 3.0]]", "[0.0, 3.0]]");
     assert!(matches!(
         assert_invalid(&e, "workspace.bounds", 4),
-        Problem::EmptyBounds(..)
+        BadValue::EmptyBounds(..)
     ));
     let e = error_with("length = 1.0", "length = nan");
-    assert!(matches!(assert_invalid(&e, "object.length", 6), Problem::NonFinite(v) if v.is_nan()));
+    assert!(matches!(assert_invalid(&e, "object.length", 6), BadValue::NonFinite(v) if v.is_nan()));
     let e = error_with("[0.3, 1.5, 0.0, 0.0, 0.0]", "[0.3, inf, 0.0, 0.0, 0.0]");
     assert!(matches!(
         assert_invalid(&e, "query.start", 13),
-        Problem::NonFinite(_)
+        BadValue::NonFinite(_)
     ));
     let e = error_with("[3.2, 2.5, 0.0, 0.2, 0.5]", "[3.2, 2.5, 0.0, 0.7, 0.5]");
     assert!(matches!(
         assert_invalid(&e, "query.goal", 14),
-        Problem::OutsideRange {
+        BadValue::OutsideRange {
             range: "object.delta",
             ..
         }
@@ -154,7 +154,7 @@ fn bad_values_are_typed_errors_at_their_line() {
     let e = error_with("[3.2, 2.5, 0.0, 0.2, 0.5]", "[3.2, 2.5, 0.0, 0.2, 1.5]");
     assert!(matches!(
         assert_invalid(&e, "query.goal", 14),
-        Problem::OutsideRange {
+        BadValue::OutsideRange {
             range: "object.phi",
             ..
         }
@@ -162,7 +162,7 @@ fn bad_values_are_typed_errors_at_their_line() {
     let e = error_with("phi = [-1.0, 1.0]", "phi = [-1.0, 1.0]\nsamples = 1");
     assert!(matches!(
         assert_invalid(&e, "object.samples", 10),
-        Problem::CountOutOfRange { min: 2, .. }
+        BadValue::CountOutOfRange { min: 2, .. }
     ));
     let e = error_with(
         "phi = [-1.0, 1.0]",
@@ -170,7 +170,7 @@ fn bad_values_are_typed_errors_at_their_line() {
     );
     assert_eq!(
         assert_invalid(&e, "object.model", 10),
-        &Problem::Shape(beamplan::beam::ShapeError::ExtensibleElastica)
+        &BadValue::Shape(beamplan::beam::ShapeError::ExtensibleElastica)
     );
     // The elastica takes end angles beyond a quarter turn; the beams do not.
     let elastica = VALID.replace(
@@ -181,7 +181,7 @@ fn bad_values_are_typed_errors_at_their_line() {
     let e = error_with("phi = [-1.0, 1.0]", "phi = [-1.0, 1.0]\nmodel = \"spline\"");
     assert!(matches!(
         assert_invalid(&e, "object.model", 10),
-        Problem::UnknownModel(_)
+        BadValue::UnknownModel(_)
     ));
     let e = error_with(
         "goal = [3.2, 2.5, 0.0, 0.2, 0.5]",
@@ -189,7 +189,7 @@ fn bad_values_are_typed_errors_at_their_line() {
     );
     assert!(matches!(
         assert_invalid(&e, "planner.algorithm", 16),
-        Problem::UnknownName(_)
+        BadValue::UnknownName(_)
     ));
     let e = error_with(
         "goal = [3.2, 2.5, 0.0, 0.2, 0.5]",
@@ -197,7 +197,7 @@ fn bad_values_are_typed_errors_at_their_line() {
     );
     assert!(matches!(
         assert_invalid(&e, "planner.time_limit", 16),
-        Problem::NotPositive(_)
+        BadValue::NotPositive(_)
     ));
 }
 
@@ -208,34 +208,34 @@ fn bad_obstacles_are_typed_errors() {
     let e = with("polygon = [[0.0, 0.0], [1.0, 0.0]]");
     assert_eq!(
         assert_invalid(&e, "obstacles[0].polygon", 11),
-        &Problem::TooFewVertices(2)
+        &BadValue::Polygon(PolygonFault::TooFewVertices(2))
     );
     let e = with("polygon = [[0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 1.0]]");
     assert!(matches!(
         assert_invalid(&e, "obstacles[0].polygon", 11),
-        Problem::SelfIntersecting(0, 2)
+        BadValue::Polygon(PolygonFault::SelfIntersecting(0, 2))
     ));
     let e = with("polygon = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]");
     assert_eq!(
         assert_invalid(&e, "obstacles[0].polygon", 11),
-        &Problem::Degenerate
+        &BadValue::Polygon(PolygonFault::Degenerate)
     );
     let e = with("rectangle = { center = [1.0, 1.0], half_extents = [0.0, 0.2] }");
     assert_eq!(
         assert_invalid(&e, "obstacles[0].rectangle.half_extents", 11),
-        &Problem::NotPositive(0.0)
+        &BadValue::NotPositive(0.0)
     );
     let e = with(
         "circle = { center = [2.0, 1.5], radius = 0.3 }\npolygon = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]",
     );
     assert_eq!(
         assert_invalid(&e, "obstacles[0]", 10),
-        &Problem::ShapeCount(2)
+        &BadValue::ShapeCount(2)
     );
     let e = with("");
     assert_eq!(
         assert_invalid(&e, "obstacles[0]", 10),
-        &Problem::ShapeCount(0)
+        &BadValue::ShapeCount(0)
     );
     let e = with("circle = { center = [2.0, 1.5], radius = 0.3, colour = 1 }");
     assert!(matches!(e, SceneError::Syntax { .. }), "{e}");

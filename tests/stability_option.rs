@@ -4,8 +4,8 @@ mod common;
 
 use std::path::Path;
 
+use beamplan::planning::Algorithm;
 use beamplan::scene::Scene;
-use beamplan::settings::Algorithm;
 use common::scenes::plan_first;
 
 fn hook_peg(extra: &str) -> Result<Scene, String> {

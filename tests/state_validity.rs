@@ -7,7 +7,7 @@ use std::f64::consts::FRAC_PI_4;
 
 use beamplan::geometry::Point;
 use beamplan::space::Config;
-use beamplan::validity::{Invalidity, ValidityChecker};
+use beamplan::validity::Invalidity;
 use common::scenes::scene;
 use rand::{Rng, SeedableRng};
 
@@ -22,7 +22,7 @@ const STRAIGHT: Config = Config {
 
 fn check(object: &str, obstacles: &str, q: Config) -> Result<(), Invalidity> {
     let scene = scene(object, obstacles);
-    ValidityChecker::new(&scene).unwrap().check_state(&q)
+    scene.state_checker().check_state(&q)
 }
 
 fn collision_clearance(result: Result<(), Invalidity>) -> f64 {
@@ -169,8 +169,8 @@ fn coarse_samples_never_pass_a_curve_the_fine_check_rejects() {
     let mut rejected = 0;
     for samples in [3, 5, 9, 17] {
         let coarse_scene = scene(&format!("samples = {samples}\nradius = 0.01"), obstacles);
-        let mut fine = ValidityChecker::new(&fine_scene).unwrap();
-        let mut coarse = ValidityChecker::new(&coarse_scene).unwrap();
+        let mut fine = fine_scene.state_checker();
+        let mut coarse = coarse_scene.state_checker();
         for _ in 0..3000 {
             let q = Config {
                 x: rng.random_range(0.5..2.5),
@@ -214,8 +214,8 @@ fn wavy_polygon(center: (f64, f64), radius: f64, n: usize, wave: f64) -> String 
 
 /// parry2d's shape for an obstacle, and whether a non-convex polygon's interior holds a
 /// point (parry's polyline is the boundary only).
-fn parry_distance(obstacle: &beamplan::scene::Obstacle, a: &Point, b: &Point) -> f64 {
-    use beamplan::scene::ObstacleKind;
+fn parry_distance(obstacle: &beamplan::validity::Obstacle, a: &Point, b: &Point) -> f64 {
+    use beamplan::validity::ObstacleKind;
     use parry2d_f64::query;
     use parry2d_f64::shape::{Ball, Polyline, Segment};
     let segment = Segment::new(*a, *b);
@@ -267,9 +267,9 @@ fn margins_match_parry_distances() {
     let (mut touching, mut compared) = (0, 0);
     for samples in [2, 64] {
         let scene = scene(&format!("samples = {samples}"), &obstacles);
-        let mut checker = ValidityChecker::new(&scene).unwrap();
-        let model = scene.model().unwrap();
-        let space = scene.space();
+        let mut checker = scene.state_checker();
+        let model = &scene.model;
+        let space = scene.space;
         let mut local = Vec::new();
         let draws = if samples == 2 { 20_000 } else { 3_000 };
         for _ in 0..draws {
@@ -288,7 +288,7 @@ fn margins_match_parry_distances() {
                 .iter()
                 .map(|p| beamplan::geometry::place(p, q.x, q.y, frame))
                 .collect();
-            let w = &scene.workspace;
+            let w = &scene.problem.workspace;
             let inside = world.iter().all(|p| {
                 p.x > w.min.x + sampled.chord_gap
                     && p.y > w.min.y + sampled.chord_gap
@@ -299,6 +299,7 @@ fn margins_match_parry_distances() {
                 continue;
             }
             let expected = scene
+                .problem
                 .obstacles
                 .iter()
                 .flat_map(|o| {
@@ -354,7 +355,7 @@ fn a_box_said_to_be_farther_than_d_from_a_leaf_holds_no_segment_within_d() {
         wavy_polygon((0.4, 2.5), 0.3, 170, 0.15)
     );
     let scene = scene("", &obstacles);
-    let index = &scene.index;
+    let index = scene.problem.index();
     let everything = Aabb::new(Point::new(-10.0, -10.0), Point::new(10.0, 10.0));
     let leaves: Vec<usize> = index.leaves_meeting(&everything).collect();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);

@@ -11,10 +11,8 @@ use serde::Serialize;
 
 use super::{CliError, write_output};
 use crate::output::check_writable;
-use crate::planning::{Outcome, PlanRequest, plan_scene};
-use crate::scene::{Problem, Scene};
-use crate::settings::{Algorithm, MotionCheck};
-use crate::validity::recheck_path;
+use crate::planning::{Algorithm, MotionCheck, Outcome, PlanRequest, plan};
+use crate::scene::{BadValue, Scene};
 
 /// Most runs per scene and planner.
 const MAX_RUNS: u64 = 100_000;
@@ -158,7 +156,7 @@ fn run_one(
     seed: u64,
     options: Options,
 ) -> Result<Run, CliError> {
-    let defaults = PlanRequest::for_scene(scene);
+    let defaults = scene.request();
     let request = PlanRequest {
         algorithm,
         seed,
@@ -170,13 +168,16 @@ fn run_one(
         ..defaults
     };
     super::refuse_uncertifiable(scene, request.motion_check)?;
-    let planned = plan_scene(scene, &request, None)?;
+    let planned = plan(&scene.planning_problem(), &request, None)?;
     if let Outcome::InvalidStart(why) | Outcome::InvalidGoal(why) = &planned.plan.outcome {
         return Err(CliError::InvalidEnds(scene.path.clone(), why.clone()));
     }
     let solved = planned.solved();
-    let fault =
-        solved.then(|| recheck_path(scene, &planned.path, scene.planner.resolution / 10.0).err());
+    let fault = solved.then(|| {
+        scene
+            .recheck_path(&planned.path, scene.planner.resolution / 10.0)
+            .err()
+    });
     let stats = planned.plan.stats;
     Ok(Run {
         scene: scene.name.clone(),
@@ -305,7 +306,7 @@ fn csv(runs: &[Run]) -> String {
 pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
     let time_limit = args
         .time_limit
-        .map(Problem::positive)
+        .map(BadValue::positive)
         .transpose()
         .map_err(|p| CliError::Flag("--time-limit", p))?;
     let scenes = args
@@ -319,7 +320,7 @@ pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
     }
     let last_seed = args.seed.checked_add(args.runs - 1).ok_or(CliError::Flag(
         "--seed",
-        Problem::SeedOverflow {
+        BadValue::SeedOverflow {
             seed: args.seed,
             runs: args.runs,
         },

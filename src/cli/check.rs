@@ -5,10 +5,10 @@ use std::process::ExitCode;
 use clap::Args;
 
 use super::CliError;
-use crate::model::ObjectModel;
-use crate::scene::{Held, ObstacleKind, Scene};
+use crate::model::{Held, ShapeModel, branch_name};
+use crate::scene::Scene;
 use crate::space::Config;
-use crate::validity::ValidityChecker;
+use crate::validity::ObstacleKind;
 
 #[derive(Debug, Args)]
 pub struct CheckArgs {
@@ -22,21 +22,21 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
     let scene = Scene::load(&args.scene)?;
     let mut out = std::io::stdout().lock();
     describe(&mut out, &scene)?;
-    let mut checker = ValidityChecker::new(&scene)?;
+    let mut checker = scene.state_checker();
     let mut invalid = None;
     for (name, q) in [("start", scene.start), ("goal", scene.goal)] {
         match checker.check_state(&q) {
             Ok(()) => writeln!(
                 out,
                 "{name} {}: valid{}",
-                format_config(&scene.object.numbers(&q)),
+                format_config(&scene.numbers(&q)),
                 resting(checker.model(), &q)
             )?,
             Err(why) => {
                 writeln!(
                     out,
                     "{name} {}: INVALID: {why}",
-                    format_config(&scene.object.numbers(&q))
+                    format_config(&scene.numbers(&q))
                 )?;
                 invalid = invalid.or(Some((name, q, why)));
             }
@@ -47,19 +47,19 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
         Some((end, q, why)) => Err(CliError::InvalidEnd {
             path: scene.path.clone(),
             end,
-            q: scene.object.numbers(&q),
+            q: scene.numbers(&q),
             why,
         }),
     }
 }
 
 /// For an object that may rest on pegs: which one a valid state rests on.
-fn resting(model: &ObjectModel, q: &Config) -> String {
-    let ObjectModel::Contact(model) = model else {
+fn resting(model: &impl ShapeModel, q: &Config) -> String {
+    let Some(contacts) = model.contacts(q) else {
         return String::new();
     };
-    match model.rest(q).map(|r| r.map(|r| r.contact)) {
-        Ok(Some(c)) => format!(
+    match contacts.first() {
+        Some(c) => format!(
             ", resting on obstacle {} at local ({:.6}, {:.6}), reaction {:.6} per unit EI",
             c.obstacle, c.point.x, c.point.y, c.reaction
         ),
@@ -77,13 +77,14 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
     if let Some(d) = &scene.description {
         writeln!(out, "  {d}")?;
     }
-    let w = &scene.workspace;
+    let w = &scene.problem.workspace;
     writeln!(
         out,
         "workspace [{}, {}] x [{}, {}]",
         w.min.x, w.max.x, w.min.y, w.max.y
     )?;
     let o = &scene.object;
+    let ranges = scene.space.deformation_ranges();
     writeln!(
         out,
         "object: {} {}, length {}, radius {}, {} samples, delta in [{}, {}], phi in [{}, {}]",
@@ -96,18 +97,18 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
         o.length,
         o.radius,
         o.samples,
-        o.delta.min,
-        o.delta.max,
-        o.phi.min,
-        o.phi.max
+        ranges.delta.min,
+        ranges.delta.max,
+        ranges.phi.min,
+        ranges.phi.max
     )?;
     if o.held == Held::Both {
         writeln!(
             out,
             "held at both ends: span in [{}, {}], {} branch; unstable equilibria are invalid{}",
-            o.span.min,
-            o.span.max,
-            crate::scene::branch_name(o.branch),
+            ranges.span.min,
+            ranges.span.max,
+            branch_name(o.branch),
             if o.forbid_self_contact {
                 ", and so are curves that touch themselves"
             } else {
@@ -132,8 +133,8 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
             2.0 * o.radius
         )?;
     }
-    writeln!(out, "obstacles: {}", scene.obstacles.len())?;
-    for obstacle in &scene.obstacles {
+    writeln!(out, "obstacles: {}", scene.problem.obstacles.len())?;
+    for obstacle in &scene.problem.obstacles {
         let what = match &obstacle.kind {
             ObstacleKind::Circle { center, radius } => {
                 format!("circle at ({}, {}), radius {radius}", center.x, center.y)

@@ -10,7 +10,7 @@ use clap::Args;
 use serde::Serialize;
 
 use super::CliError;
-use crate::model::{ModelKind, ObjectModel};
+use crate::model::{ModelKind, ObjectDescription, ObjectModel};
 use crate::space::Config;
 
 /// Points the elastica is solved at (its branch following depends on the count; the
@@ -150,8 +150,12 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
     }
     let flags = format!("{flags} --length {length} --model {}", args.model);
     let shape_error = |e| CliError::ShapeFlags(flags.clone(), e);
-    let model = ObjectModel::new(args.model, length, args.extensible, ELASTICA_SAMPLES)
-        .map_err(shape_error)?;
+    let model = ObjectModel::new(&ObjectDescription {
+        extensible: args.extensible,
+        samples: ELASTICA_SAMPLES,
+        ..ObjectDescription::new(args.model, length)
+    })
+    .map_err(shape_error)?;
     let q = Config::from_array([0.0, 0.0, 0.0, delta, phi]);
     let curve = model.fitting_curve(&q).map_err(shape_error)?;
     let span = curve.point(1.0).x;

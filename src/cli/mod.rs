@@ -3,7 +3,6 @@
 mod bench;
 mod check;
 mod ik;
-mod path_file;
 mod plan;
 mod render;
 mod shape;
@@ -18,37 +17,55 @@ pub const EXIT_BAD_INPUT: u8 = 2;
 /// Everything a command can fail with; each message says what to fix.
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
+    /// A shape that cannot be computed.
     #[error(transparent)]
     Shape(#[from] crate::model::ShapeError),
+    /// A shape of the named flags that cannot be computed.
     #[error("{0}: {1}")]
     ShapeFlags(String, crate::model::ShapeError),
     /// Flags (named) whose values cannot be used, and why.
     #[error("{0}: {1}")]
     Flags(String, String),
+    /// A scene file that cannot be used.
     #[error(transparent)]
     Scene(#[from] crate::scene::SceneError),
+    /// A motion check that certifies, for a model that bounds no motion.
+    #[error(transparent)]
+    Uncertifiable(#[from] crate::planning::Uncertifiable),
+    /// Standard output or a file cannot be written.
     #[error("cannot write the output: {0}")]
     Output(#[from] std::io::Error),
+    /// A flag's value that cannot be used.
     #[error("{0} {1}")]
-    Flag(&'static str, crate::scene::Problem),
+    Flag(&'static str, crate::scene::BadValue),
+    /// An output file that cannot be written (the earlier file is untouched).
     #[error("cannot write {}: {}; any earlier file there is untouched", .0.display(), .1)]
     Write(std::path::PathBuf, std::io::Error),
+    /// A path file that cannot be read or used.
     #[error("cannot use the path file {}: {}", .0.display(), .1)]
     PathFile(std::path::PathBuf, String),
+    /// A recording that cannot be made or kept.
     #[error(transparent)]
-    Recording(#[from] crate::recording::RecordingError),
+    Recording(#[from] crate::output::recording::RecordingError),
+    /// A bench scene whose start or goal is invalid.
     #[error("{}: the scene's start or goal is invalid: {}", .0.display(), .1)]
     InvalidEnds(std::path::PathBuf, crate::validity::Invalidity),
+    /// A scene whose start or goal is invalid.
     #[error("{}: the {end} {q:?} is invalid: {why}", .path.display())]
     InvalidEnd {
+        /// The scene file.
         path: std::path::PathBuf,
+        /// `start` or `goal`.
         end: &'static str,
+        /// Its numbers.
         q: Vec<f64>,
+        /// Why it is invalid.
         why: crate::validity::Invalidity,
     },
     #[error(
         "{} exists and is not a Rerun recording; beamplan will not overwrite it: move it away, or run `beamplan plan SCENE --rrd FILE` with another FILE", .0.display()
     )]
+    /// The quick start's recording path holds a file that is not a recording.
     WouldOverwrite(std::path::PathBuf),
 }
 
@@ -83,28 +100,25 @@ enum Command {
     Ik(ik::IkArgs),
 }
 
-/// A robot's motions, and an object's resting on pegs, are checked discretely only: the
-/// refusal of any other mode, naming the scene and the mode.
+/// The refusal of a motion check that certifies for a model that bounds no motion (a
+/// robot, an object resting on pegs: the model says why), naming the scene and the mode.
 fn refuse_uncertifiable(
     scene: &crate::scene::Scene,
-    mode: crate::settings::MotionCheck,
+    mode: crate::planning::MotionCheck,
 ) -> Result<(), CliError> {
-    if !scene.motions_certifiable() && mode != crate::settings::MotionCheck::Discrete {
-        let why = if scene.object.robot.is_some() {
-            "a robot's motions are checked discretely only (its joints slide along the curve as it deforms, and no displacement bound is derived for them): use --motion-check discrete"
-        } else {
-            "an object resting on pegs is checked discretely only (its contact point can slide fast along a peg, and no displacement bound is derived for it): use --motion-check discrete"
-        };
-        return Err(CliError::Flags(
+    if mode == crate::planning::MotionCheck::Discrete {
+        return Ok(());
+    }
+    crate::model::motion_bounds(&scene.model, &scene.start).map_err(|why| {
+        CliError::Flags(
             format!(
                 "{} with --motion-check {}",
                 scene.path.display(),
                 mode.name()
             ),
-            why.into(),
-        ));
-    }
-    Ok(())
+            format!("{why}: use --motion-check discrete"),
+        )
+    })
 }
 
 /// The default shipped scene, built in so that `beamplan` works from any directory.
@@ -122,7 +136,7 @@ fn quick_start() -> Result<ExitCode, CliError> {
     let (name, text) = DEFAULT_SCENE;
     let scene = crate::scene::Scene::parse(std::path::Path::new(name), text)?;
     let rrd = std::path::Path::new(QUICK_START_RECORDING);
-    if rrd.exists() && !crate::recording::is_recording(rrd) {
+    if rrd.exists() && !crate::output::recording::is_recording(rrd) {
         return Err(CliError::WouldOverwrite(rrd.to_path_buf()));
     }
     eprintln!(
@@ -144,6 +158,7 @@ fn write_output(path: &std::path::Path, bytes: &[u8]) -> Result<(), CliError> {
 pub struct Ended {
     /// 0 success, 1 no path, 2 bad input.
     pub code: u8,
+    /// The message to print (on stdout for help and version, else on stderr).
     pub message: Option<String>,
 }
 
@@ -204,7 +219,7 @@ fn code_of(code: ExitCode) -> u8 {
 
 /// The program: runs the command line, prints the error message, exits with the status.
 pub fn main() -> ExitCode {
-    crate::output::install_signal_cleanup();
+    crate::output::staging::install_signal_cleanup();
     let ended = run(std::env::args_os());
     if let Some(message) = &ended.message {
         if ended.code == 0 {

@@ -4,13 +4,15 @@ use std::process::ExitCode;
 use clap::Args;
 
 use super::CliError;
-use super::path_file::{ObjectReport, PathFile, RobotReport, WaypointContact};
-use crate::model::{ChainModel, ObjectModel};
+use crate::model::ShapeModel;
+use crate::output::path_file::{ObjectReport, PathFile, RobotReport, WaypointContact};
+use crate::output::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
 use crate::output::{Outputs, check_writable};
-use crate::planning::{Outcome, PlanRequest, Planned, SearchObserver, Stop, plan_scene};
-use crate::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
-use crate::scene::{Problem, Scene};
-use crate::settings::{Algorithm, MotionCheck, ObjectiveKind};
+use crate::planning::{
+    Algorithm, MotionCheck, ObjectiveKind, Outcome, PlanRequest, Planned, SearchObserver, Stop,
+    plan,
+};
+use crate::scene::{BadValue, Scene};
 use crate::space::Config;
 
 #[derive(Debug, Args)]
@@ -95,7 +97,7 @@ pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
 pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     let time_limit = match args.time_limit {
         None => scene.planner.time_limit,
-        Some(t) => Problem::positive(t).map_err(|p| CliError::Flag("--time-limit", p))?,
+        Some(t) => BadValue::positive(t).map_err(|p| CliError::Flag("--time-limit", p))?,
     };
     let request = PlanRequest {
         algorithm: args.planner.unwrap_or(scene.planner.algorithm),
@@ -117,7 +119,7 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     for file in args.json.iter().chain(&args.rrd) {
         check_writable(file).map_err(|e| CliError::Write(file.clone(), e))?;
     }
-    let model = scene.model()?;
+    let model = &scene.model;
     let recording = Recording::open(&Destinations {
         file: args.rrd.clone(),
         spawn: args.spawn,
@@ -125,22 +127,16 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     })?;
     let chain = args
         .record_chain
-        .map(|n| {
-            let curve = match &model {
-                ObjectModel::Chain(robot) => robot.curve_model().clone(),
-                curve => curve.clone(),
-            };
-            ChainModel::new(curve, n as usize, None)
-        })
+        .map(|n| model.robot_on_curve(n as usize))
         .transpose()?;
-    let log = PlanLog::new(recording.stream(), &model).with_chain(chain.as_ref());
+    let log = PlanLog::new(recording.stream(), model).with_chain(chain.as_ref());
     let recorded = recording.stream().is_enabled();
     let mut search = log.search();
     if recorded {
         log.scene(scene);
     }
     let observer: Option<&mut dyn SearchObserver> = if recorded { Some(&mut search) } else { None };
-    let planned = plan_scene(scene, &request, observer)?;
+    let planned = plan(&scene.planning_problem(), &request, observer)?;
     search.finish();
     if let Outcome::InvalidStart(why) | Outcome::InvalidGoal(why) = &planned.plan.outcome {
         let (end, q) = match planned.plan.outcome {
@@ -151,13 +147,13 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
         return Err(CliError::InvalidEnd {
             path: scene.path.clone(),
             end,
-            q: scene.object.numbers(&q),
+            q: scene.numbers(&q),
             why: why.clone(),
         });
     }
     if planned.solved() && recorded {
         log.solution(
-            &scene.space(),
+            &scene.space,
             &planned.raw,
             &planned.path,
             scene.planner.resolution,
@@ -193,12 +189,12 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
 /// `range` when it is a usable extension step for `scene`: finite and at least its
 /// resolution (a shorter step could never move a checked shape by a resolution).
 pub(super) fn range_for(scene: &Scene, range: f64) -> Result<f64, CliError> {
-    let range = Problem::positive(range).map_err(|p| CliError::Flag("--range", p))?;
+    let range = BadValue::positive(range).map_err(|p| CliError::Flag("--range", p))?;
     let min = scene.planner.resolution;
     if range < min {
         return Err(CliError::Flag(
             "--range",
-            Problem::TooSmall { value: range, min },
+            BadValue::TooSmall { value: range, min },
         ));
     }
     Ok(range)
@@ -218,13 +214,11 @@ fn reason(outcome: &Outcome, time_limit: f64) -> Option<String> {
     }
 }
 
-/// Per waypoint, the contact peg it rests on (`None` for a scene without contact pegs).
+/// Per waypoint, the contact peg it rests on (`None` for an object that rests on none).
 fn waypoint_contacts(scene: &Scene, path: &[Config]) -> Option<Vec<Option<WaypointContact>>> {
-    let Ok(ObjectModel::Contact(model)) = scene.model() else {
-        return None;
-    };
+    scene.model.contacts(&scene.start)?;
     let contact = |q: &Config| {
-        let c = model.rest(q).ok()??.contact;
+        let c = scene.model.contacts(q)?.into_iter().next()?;
         let p = crate::geometry::place(&c.point, q.x, q.y, q.theta.sin_cos());
         Some(WaypointContact {
             obstacle: c.obstacle,
@@ -255,11 +249,7 @@ fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFil
                 joint_limit: r.joint_limit,
             }),
         }),
-        waypoints: planned
-            .path
-            .iter()
-            .map(|q| scene.object.numbers(q))
-            .collect(),
+        waypoints: planned.path.iter().map(|q| scene.numbers(q)).collect(),
         reason: reason(&planned.plan.outcome, request.time_limit),
         motion_check: Some(planned.motion_check.name().into()),
         certified_margin: planned.certified_margin.filter(|m| m.is_finite()),
@@ -273,11 +263,7 @@ fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFil
         graph_size: stats.graph_size,
         path_length: solved.then_some(planned.length),
         energy: solved.then_some(planned.energy),
-        raw_waypoints: planned
-            .raw
-            .iter()
-            .map(|q| scene.object.numbers(q))
-            .collect(),
+        raw_waypoints: planned.raw.iter().map(|q| scene.numbers(q)).collect(),
         contacts: waypoint_contacts(scene, &planned.path),
     }
 }

@@ -3,12 +3,12 @@ use std::process::ExitCode;
 
 use clap::Args;
 
-use super::path_file::PathFile;
 use super::{CliError, write_output};
 use crate::model::ShapeModel;
+use crate::output::path_file::PathFile;
+use crate::output::svg::{Style, render};
 use crate::scene::Scene;
 use crate::space::Config;
-use crate::svg::{Style, render};
 
 #[derive(Debug, Args)]
 pub struct RenderArgs {
@@ -42,9 +42,9 @@ fn read_path(file: &PathBuf, scene: &Scene) -> Result<Option<Vec<Config>>, CliEr
         eprintln!("warning: {} holds no path (solved: false)", file.display());
         return Ok(None);
     }
-    let model = scene.model()?;
+    let model = &scene.model;
     let mut path = Vec::with_capacity(parsed.waypoints.len());
-    let expected = scene.object.config_len();
+    let expected = scene.space.config_len();
     for (i, w) in parsed.waypoints.iter().enumerate() {
         let Some(q) = Config::from_numbers(w).filter(|_| w.len() == expected) else {
             return Err(bad(format!(

@@ -7,8 +7,12 @@ use clap::Args;
 use serde::Serialize;
 
 use super::CliError;
-use crate::beam::{Beam, BeamModel, ShapeError, Spacing};
-use crate::model::ModelKind;
+use crate::beam::Spacing;
+use crate::model::{
+    BRANCHES, Held, ModelKind, ObjectDescription, ObjectModel, ShapeError, ShapeModel, Stability,
+    branch_named,
+};
+use crate::space::Config;
 
 #[derive(Debug, Args)]
 pub struct ShapeArgs {
@@ -35,7 +39,7 @@ pub struct ShapeArgs {
     span: Option<f64>,
     /// With --span: which equilibrium, where there are two (as a scene's object.branch):
     /// upper (default), lower or least-energy.
-    #[arg(long, value_parser = crate::scene::BRANCHES.map(|(name, _)| name))]
+    #[arg(long, value_parser = BRANCHES.map(|(name, _)| name))]
     branch: Option<String>,
     /// Number of points along the curve (2 to 100000).
     #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u64).range(2..=100_000))]
@@ -141,7 +145,6 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
             "holds the far end too: the held object is the exact rod, give --model elastica".into(),
         ));
     }
-    let samples = args.samples as usize;
     if args.surface_side.is_some() && args.surface.is_none() {
         return Err(CliError::Flags(
             "--surface-side".into(),
@@ -149,69 +152,10 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
         ));
     }
     let in_contact = !args.support.is_empty() || args.surface.is_some();
-    let (report, spacing) = match args.model {
-        _ if in_contact => (contact::report(args)?, Spacing::UniformX),
-        ModelKind::KohLiu => (
-            beam_report(args, BeamModel::KohLiu).map_err(flags)?,
-            spacing(args),
-        ),
-        ModelKind::Cubic => (
-            beam_report(args, BeamModel::Cubic).map_err(flags)?,
-            spacing(args),
-        ),
-        ModelKind::Elastica => {
-            if args.extensible {
-                return Err(flags(ShapeError::ExtensibleElastica));
-            }
-            let rod = match args.span {
-                None => elastica::free_end(args.length, args.delta, args.phi, samples),
-                Some(span) => {
-                    // clap accepts only the names of BRANCHES.
-                    let branch = args
-                        .branch
-                        .as_deref()
-                        .and_then(crate::scene::branch_named)
-                        .unwrap_or(elastica::HeldBranch::Upper);
-                    elastica::held_on(args.length, span, args.delta, args.phi, samples, branch)
-                        .map(|(rod, _, _)| rod)
-                }
-            }
-            .map_err(|e| flags(e.into()))?;
-            let (l, loads) = (args.length, rod.loads());
-            let stability = rod.stability().map_err(|e| flags(e.into()))?;
-            let report = ShapeReport {
-                model: args.model,
-                extensible: false,
-                held: if args.span.is_some() { "both" } else { "one" },
-                length: l,
-                delta: args.delta,
-                phi: args.phi,
-                span: rod.span(),
-                arc_length: l,
-                energy: rod.curvature_energy(),
-                points: rod.points().iter().map(|p| [p.x, p.y]).collect(),
-                // The solver's loads are for a unit rod: forces scale by 1 / l^2, moments by 1 / l.
-                loads: LoadReport {
-                    clamp_force: [loads.clamp_force.x / (l * l), loads.clamp_force.y / (l * l)],
-                    clamp_moment: loads.clamp_moment / l,
-                    tip_force: [loads.tip_force.x / (l * l), loads.tip_force.y / (l * l)],
-                    tip_moment: loads.tip_moment / l,
-                },
-                stability: Some(StabilityReport {
-                    stable: stability.is_stable(),
-                    conjugate_point: match stability {
-                        elastica::Stability::Unstable { conjugate_point } => {
-                            Some(conjugate_point * l)
-                        }
-                        elastica::Stability::Stable { .. } => None,
-                    },
-                }),
-                supports: None,
-                contact_valid: None,
-                surface: None,
-            };
-            (report, Spacing::UniformArcLength)
-        }
+    let (report, spacing) = if in_contact {
+        (contact::report(args)?, Spacing::UniformX)
+    } else {
+        model_report(args).map_err(flags)?
     };
     // Every number printed is finite, or the input is an error.
     let l = &report.loads;
@@ -241,54 +185,79 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn spacing(args: &ShapeArgs) -> Spacing {
-    if args.uniform_arc_length {
-        Spacing::UniformArcLength
-    } else {
-        Spacing::UniformX
-    }
-}
-
-/// A beam model's shape with its small-deflection loads.
-fn beam_report(args: &ShapeArgs, model: BeamModel) -> Result<ShapeReport, ShapeError> {
-    let beam = Beam::new(model, args.length, args.extensible)?;
-    let shape = beam.shape(args.delta, args.phi)?;
-    let (l, [_, _, m0], [_, _, m1]) = (
-        shape.span(),
-        shape.derivatives(0.0),
-        shape.derivatives(shape.span()),
-    );
-    let (v0, v1) = (shape.third_derivative(0.0), shape.third_derivative(l));
-    Ok(ShapeReport {
-        model: if model == BeamModel::KohLiu {
-            ModelKind::KohLiu
-        } else {
-            ModelKind::Cubic
-        },
+/// The shape of the flags' object, from its model: the model's own sample points (the
+/// beams' uniform in x, the elastica's in arc length) or, with `--uniform-arc-length`,
+/// points uniform in arc length.
+fn model_report(args: &ShapeArgs) -> Result<(ShapeReport, Spacing), ShapeError> {
+    let samples = args.samples as usize;
+    let object = ObjectDescription {
         extensible: args.extensible,
-        held: "one",
+        samples,
+        held: if args.span.is_some() {
+            Held::Both
+        } else {
+            Held::One
+        },
+        // `shape` shows an unstable equilibrium too, with its stability.
+        require_stable: false,
+        // clap accepts only the names of BRANCHES.
+        branch: args
+            .branch
+            .as_deref()
+            .and_then(branch_named)
+            .unwrap_or(crate::model::HeldBranch::Upper),
+        ..ObjectDescription::new(args.model, args.length)
+    };
+    let model = ObjectModel::new(&object)?;
+    let q = Config {
+        span: args.span.unwrap_or(0.0),
+        ..Config::from_array([0.0, 0.0, 0.0, args.delta, args.phi])
+    };
+    let equilibrium = model.equilibrium(&q)?;
+    // The elastica's samples are equally spaced in arc length already.
+    let arc_spaced = args.model == ModelKind::Elastica;
+    let (points, spacing) = if args.uniform_arc_length && !arc_spaced {
+        (model.curve(&q, samples)?, Spacing::UniformArcLength)
+    } else {
+        let mut points = Vec::with_capacity(samples);
+        model.sample_into(&q, &mut points)?;
+        let spacing = if arc_spaced {
+            Spacing::UniformArcLength
+        } else {
+            Spacing::UniformX
+        };
+        (points, spacing)
+    };
+    let l = equilibrium.loads;
+    let report = ShapeReport {
+        model: args.model,
+        extensible: args.extensible,
+        held: object.held.name(),
         length: args.length,
         delta: args.delta,
         phi: args.phi,
-        span: l,
-        arc_length: shape.arc_length(),
-        energy: shape.curvature_energy(),
-        points: shape
-            .points(args.samples as usize, spacing(args))?
-            .iter()
-            .map(|p| [p.x, p.y])
-            .collect(),
+        span: equilibrium.span,
+        arc_length: equilibrium.arc_length,
+        energy: equilibrium.energy,
+        points: points.iter().map(|p| [p.x, p.y]).collect(),
         loads: LoadReport {
-            clamp_force: [0.0, v0],
-            clamp_moment: -m0,
-            tip_force: [0.0, -v1],
-            tip_moment: m1,
+            clamp_force: l.clamp_force,
+            clamp_moment: l.clamp_moment,
+            tip_force: l.tip_force,
+            tip_moment: l.tip_moment,
         },
-        stability: None,
+        stability: equilibrium.stability.map(|s| StabilityReport {
+            stable: matches!(s, Stability::Stable { .. }),
+            conjugate_point: match s {
+                Stability::Unstable { conjugate_point } => Some(conjugate_point),
+                Stability::Stable { .. } => None,
+            },
+        }),
         supports: None,
         contact_valid: None,
         surface: None,
-    })
+    };
+    Ok((report, spacing))
 }
 
 fn print_report(out: &mut impl Write, r: &ShapeReport, spacing: Spacing) -> std::io::Result<()> {

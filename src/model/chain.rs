@@ -7,7 +7,7 @@
 
 use chainfit::{JointLimit, fit_to_end};
 
-use super::{MotionBound, ObjectModel, Sampled, ShapeError, ShapeModel};
+use super::{Equilibrium, MotionBound, NoBound, ObjectModel, Sampled, ShapeError, ShapeModel};
 use crate::geometry::Point;
 use crate::space::{Config, Interval};
 
@@ -45,6 +45,7 @@ impl ChainModel {
         &self.curve
     }
 
+    /// How many modules the robot has.
     pub fn modules(&self) -> usize {
         self.modules
     }
@@ -97,18 +98,18 @@ impl ShapeModel for ChainModel {
         self.curve.energy(q)
     }
 
-    /// No bound is derived: the joints slide along the curve as it deforms, so the
-    /// curve's material-point bound does not cover them. The robot's motions are checked
-    /// discretely (see [`ShapeModel::certifiable`]); this reports an infinite travel.
-    fn motion_bound(&self, a: &Config, b: &Config) -> MotionBound {
-        MotionBound {
-            reach: self.curve.motion_bound(a, b).reach,
-            travel: f64::INFINITY,
-        }
+    /// None is derived: the joints slide along the curve as it deforms, so the curve's
+    /// material-point bound does not cover them. The robot's motions are checked at the
+    /// resolution.
+    fn motion_bound(&self, _: &Config, _: &Config) -> Result<MotionBound, NoBound> {
+        Err(NoBound::Model(
+            "a robot's motions are checked discretely only (its joints slide along the curve as it deforms, and no displacement bound is derived for them)",
+        ))
     }
 
-    fn certifiable(&self) -> bool {
-        false
+    /// The equilibrium of the curve the robot is posed on.
+    fn equilibrium(&self, q: &Config) -> Result<Equilibrium, ShapeError> {
+        self.curve.equilibrium(q)
     }
 
     fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError> {
@@ -119,10 +120,10 @@ impl ShapeModel for ChainModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::ModelKind;
+    use crate::model::{ModelKind, ObjectDescription};
 
     fn robot(limit: Option<f64>) -> ChainModel {
-        let curve = ObjectModel::new(ModelKind::KohLiu, 1.0, false, 64).unwrap();
+        let curve = ObjectModel::new(&ObjectDescription::new(ModelKind::KohLiu, 1.0)).unwrap();
         ChainModel::new(curve, 11, limit).unwrap()
     }
 
@@ -153,7 +154,10 @@ mod tests {
             matches!(err, ShapeError::JointLimit { limit, .. } if limit == 0.05),
             "{err}"
         );
-        assert!(!robot(None).certifiable());
+        assert!(matches!(
+            robot(None).motion_bound(&bent, &bent),
+            Err(NoBound::Model(_))
+        ));
         assert!(ChainModel::new(robot(None).curve, 0, None).is_err());
         assert!(ChainModel::new(robot(None).curve, 3, Some(-1.0)).is_err());
     }

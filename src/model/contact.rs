@@ -26,7 +26,7 @@ use beamplan_contacts::{
     root::golden,
 };
 
-use super::{GraphModel, MotionBound, Sampled, ShapeModel};
+use super::{Equilibrium, GraphModel, Loads, MotionBound, NoBound, Sampled, ShapeModel};
 use crate::beam::{BeamModel, Shape, ShapeError};
 use crate::geometry::{Point, point_segment_distance_sq};
 use crate::space::{Config, Interval};
@@ -42,7 +42,9 @@ const GOLDEN_TOLERANCE: f64 = 5e-9;
 /// coordinates (checked once, when the scene is loaded).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactPeg {
+    /// Its index in the scene file's `[[obstacles]]` list.
     pub obstacle: usize,
+    /// Its outline as the object's centre line sees it (world frame).
     pub peg: Peg,
 }
 
@@ -61,12 +63,14 @@ pub struct ActiveContact {
 /// A configuration resting on a peg: the shape, and the contact.
 #[derive(Debug, Clone)]
 pub struct Resting {
+    /// The resting curve.
     pub shape: SupportedShape,
+    /// What it rests on.
     pub contact: ActiveContact,
 }
 
-/// A configuration's equilibrium.
-enum Equilibrium {
+/// A configuration's equilibrium: free, or resting on a peg.
+enum Rest {
     /// The cubic, touching no peg.
     Free(Shape),
     Resting(Box<Resting>),
@@ -120,17 +124,13 @@ impl ContactModel {
     pub fn rest(&self, q: &Config) -> Result<Option<Resting>, ShapeError> {
         let mut out = Vec::with_capacity(self.sampler.samples());
         Ok(match self.equilibrium_into(q, &mut out)? {
-            Equilibrium::Free(_) => None,
-            Equilibrium::Resting(rest) => Some(*rest),
+            Rest::Free(_) => None,
+            Rest::Resting(rest) => Some(*rest),
         })
     }
 
     /// The equilibrium of `q`, its sample points left in `out` (local frame).
-    fn equilibrium_into(
-        &self,
-        q: &Config,
-        out: &mut Vec<Point>,
-    ) -> Result<Equilibrium, ShapeError> {
+    fn equilibrium_into(&self, q: &Config, out: &mut Vec<Point>) -> Result<Rest, ShapeError> {
         let free = self.free.beam().shape(q.delta, q.phi)?;
         self.free.sample_shape(&free, out);
         let frame = q.theta.sin_cos();
@@ -151,7 +151,7 @@ impl ContactModel {
             }
         }
         let Some((obstacle, peg, x)) = entered else {
-            return Ok(Equilibrium::Free(free));
+            return Ok(Rest::Free(free));
         };
         // The side: where the free curve passes the middle of the peg's cross-section, at
         // the peg's centre or, past an end of the curve, at the end.
@@ -202,7 +202,7 @@ impl ContactModel {
                 });
             }
         }
-        Ok(Equilibrium::Resting(Box::new(Resting {
+        Ok(Rest::Resting(Box::new(Resting {
             contact: ActiveContact {
                 obstacle,
                 point: rest.contact.position,
@@ -320,8 +320,8 @@ impl ShapeModel for ContactModel {
     /// Points uniform in x; the chord gap is `dx^2 / 8 max|v''|`.
     fn sample_into(&self, q: &Config, out: &mut Vec<Point>) -> Result<Sampled, ShapeError> {
         let (span, bend) = match self.equilibrium_into(q, out)? {
-            Equilibrium::Free(shape) => (shape.span(), shape.max_second_derivative()),
-            Equilibrium::Resting(rest) => (rest.shape.span(), rest.shape.max_second_derivative()),
+            Rest::Free(shape) => (shape.span(), shape.max_second_derivative()),
+            Rest::Resting(rest) => (rest.shape.span(), rest.shape.max_second_derivative()),
         };
         let dx = span / (self.sampler.samples() - 1) as f64;
         Ok(Sampled {
@@ -351,11 +351,40 @@ impl ShapeModel for ContactModel {
     }
 
     /// None: a contact point can slide fast along its peg.
-    fn motion_bound(&self, _: &Config, _: &Config) -> MotionBound {
-        MotionBound {
-            reach: f64::INFINITY,
-            travel: f64::INFINITY,
-        }
+    fn motion_bound(&self, _: &Config, _: &Config) -> Result<MotionBound, NoBound> {
+        Err(NoBound::Model(
+            "an object resting on pegs is checked discretely only (its contact point can slide fast along a peg, and no displacement bound is derived for it)",
+        ))
+    }
+
+    /// Free: the cubic's. Resting: the spline's small-deflection loads at its ends (the
+    /// peg's reaction is among [`ShapeModel::contacts`]).
+    fn equilibrium(&self, q: &Config) -> Result<Equilibrium, ShapeError> {
+        let Some(rest) = self.rest(q)? else {
+            return self.free.equilibrium(q);
+        };
+        let shape = &rest.shape;
+        let l = shape.span();
+        let (at0, at_l) = (shape.derivatives4(0.0), shape.derivatives4(l));
+        Ok(Equilibrium {
+            span: l,
+            arc_length: shape.arc_length(),
+            energy: shape.curvature_energy(),
+            loads: Loads {
+                clamp_force: [0.0, at0[3]],
+                clamp_moment: -at0[2],
+                tip_force: [0.0, -at_l[3]],
+                tip_moment: at_l[2],
+            },
+            stability: None,
+        })
+    }
+
+    fn contacts(&self, q: &Config) -> Option<Vec<ActiveContact>> {
+        Some(match self.rest(q) {
+            Ok(Some(rest)) => vec![rest.contact],
+            _ => Vec::new(),
+        })
     }
 
     fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError> {
@@ -373,9 +402,5 @@ impl ShapeModel for ContactModel {
             }
         }
         Ok(())
-    }
-
-    fn certifiable(&self) -> bool {
-        false
     }
 }

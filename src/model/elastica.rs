@@ -11,7 +11,7 @@
 //! (no point is farther from the clamp), which is exact as a bound. Certified motions of
 //! the elastica are certified with that bound.
 
-use super::{MotionBound, Sampled, ShapeModel};
+use super::{Equilibrium, Loads, MotionBound, NoBound, Sampled, ShapeModel, Stability};
 use crate::beam::ShapeError;
 use crate::geometry::Point;
 use crate::space::{Config, Interval};
@@ -69,6 +69,35 @@ pub(super) fn reachable(delta: Interval, length: f64) -> Result<(), ShapeError> 
     Ok(())
 }
 
+/// A solved rod's equilibrium: its exact loads (the solver's are for a unit rod: forces
+/// scale by `1 / length^2`, moments by `1 / length`) and its stability.
+///
+/// # Errors
+/// When the stability test fails to integrate (never for a converged rod).
+pub(super) fn rod_equilibrium(rod: &elastica::Elastica) -> Result<Equilibrium, ShapeError> {
+    let (l, loads) = (rod.length(), rod.loads());
+    let stability = match rod.stability()? {
+        elastica::Stability::Stable { end_determinant } => Stability::Stable {
+            margin: end_determinant,
+        },
+        elastica::Stability::Unstable { conjugate_point } => Stability::Unstable {
+            conjugate_point: conjugate_point * l,
+        },
+    };
+    Ok(Equilibrium {
+        span: rod.span(),
+        arc_length: l,
+        energy: rod.curvature_energy(),
+        loads: Loads {
+            clamp_force: [loads.clamp_force.x / (l * l), loads.clamp_force.y / (l * l)],
+            clamp_moment: loads.clamp_moment / l,
+            tip_force: [loads.tip_force.x / (l * l), loads.tip_force.y / (l * l)],
+            tip_moment: loads.tip_moment / l,
+        },
+        stability: Some(stability),
+    })
+}
+
 /// The free-end elastica of one object.
 #[derive(Debug, Clone, Copy)]
 pub struct ElasticaModel {
@@ -100,6 +129,7 @@ impl ElasticaModel {
         }
     }
 
+    /// Whether unstable equilibria have no shape.
     pub fn requires_stability(&self) -> bool {
         self.require_stable
     }
@@ -167,13 +197,14 @@ impl ShapeModel for ElasticaModel {
     }
 
     /// The measured bound (module docs); a change with no equilibrium somewhere along it
-    /// gets an infinite travel, so that it is never certified.
-    fn motion_bound(&self, a: &Config, b: &Config) -> MotionBound {
+    /// has none, so that it is never certified.
+    fn motion_bound(&self, a: &Config, b: &Config) -> Result<MotionBound, NoBound> {
         self.bound((a.delta, a.phi), (b.delta, b.phi), 0)
-            .unwrap_or(MotionBound {
-                reach: self.length,
-                travel: f64::INFINITY,
-            })
+            .ok_or(NoBound::Motion)
+    }
+
+    fn equilibrium(&self, q: &Config) -> Result<Equilibrium, ShapeError> {
+        rod_equilibrium(&self.solve(q)?)
     }
 
     /// With `require_stable`, stability can fail between two states that pass.

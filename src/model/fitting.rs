@@ -19,6 +19,7 @@ pub struct BeamCurve {
 }
 
 impl BeamCurve {
+    /// The fitting curve of a beam shape.
     pub fn new(shape: Shape) -> BeamCurve {
         let l = shape.span();
         let d = shape.delta() / l;
@@ -83,6 +84,7 @@ pub struct ElasticaCurve {
 }
 
 impl ElasticaCurve {
+    /// The fitting curve of a solved rod.
     pub fn new(rod: elastica::Elastica) -> ElasticaCurve {
         let length = rod.length();
         let turn_rate = length * rod.max_curvature();
@@ -134,7 +136,9 @@ impl Curve for ElasticaCurve {
 
 /// The curve of any [`ObjectModel`], for the fitter (static dispatch per model).
 pub enum ModelCurve {
+    /// An analytic beam's.
     Beam(BeamCurve),
+    /// An elastica's (free-end or held).
     Elastica(Box<ElasticaCurve>),
 }
 

@@ -3,7 +3,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use super::{MotionBound, Sampled, ShapeModel};
+use super::{Equilibrium, Loads, MotionBound, NoBound, Sampled, ShapeModel};
 use crate::beam::{Beam, BeamModel, Shape, ShapeError, ShapeSampler, Spacing};
 use crate::geometry::Point;
 use crate::space::{Config, Interval};
@@ -33,6 +33,7 @@ impl GraphModel {
         })
     }
 
+    /// The object's beam (model, length, extensibility).
     pub fn beam(&self) -> &Beam {
         &self.beam
     }
@@ -108,7 +109,7 @@ impl ShapeModel for GraphModel {
     /// length, or `L + delta_m + tan(phi_m) L max|f2|` when extensible.
     /// (`tests/motion_validity.rs` checks the bound against dense sampling.)
     #[inline]
-    fn motion_bound(&self, a: &Config, b: &Config) -> MotionBound {
+    fn motion_bound(&self, a: &Config, b: &Config) -> Result<MotionBound, NoBound> {
         let l = self.beam.length();
         let d_delta = (b.delta - a.delta).abs();
         let delta_max = a.delta.abs().max(b.delta.abs());
@@ -127,10 +128,30 @@ impl ShapeModel for GraphModel {
                 sigma * (d_delta + l * f2_variation * d_slope) * l / (l - delta_max),
             )
         };
-        MotionBound {
+        Ok(MotionBound {
             reach,
             travel: d_span.hypot(d_delta + (l * d_slope + slope_max * d_span) * f2_max),
-        }
+        })
+    }
+
+    /// The small-deflection loads: moment `EI v''`, shear `EI v'''` at both ends.
+    fn equilibrium(&self, q: &Config) -> Result<Equilibrium, ShapeError> {
+        let shape = self.beam.shape(q.delta, q.phi)?;
+        let l = shape.span();
+        let ([_, _, m0], [_, _, m1]) = (shape.derivatives(0.0), shape.derivatives(l));
+        let (v0, v1) = (shape.third_derivative(0.0), shape.third_derivative(l));
+        Ok(Equilibrium {
+            span: l,
+            arc_length: shape.arc_length(),
+            energy: shape.curvature_energy(),
+            loads: Loads {
+                clamp_force: [0.0, v0],
+                clamp_moment: -m0,
+                tip_force: [0.0, -v1],
+                tip_moment: m1,
+            },
+            stability: None,
+        })
     }
 
     fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError> {
@@ -213,6 +234,7 @@ mod tests {
                                 &lerp(i as f64 / steps as f64),
                                 &lerp(j as f64 / steps as f64),
                             )
+                            .unwrap()
                             .travel;
                         let moved = (i..=j)
                             .flat_map(|k| curves[i].iter().zip(&curves[k]))

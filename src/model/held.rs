@@ -13,10 +13,32 @@
 //! shapes stay far apart however often the step is halved) and the motion bound refuses
 //! it (the solves along the motion disagree with its speed bound).
 
-use super::{MotionBound, Sampled, ShapeModel};
+use super::{Equilibrium, MotionBound, NoBound, Sampled, ShapeModel};
 use crate::beam::ShapeError;
-use crate::geometry::{Point, segment_segment_distance_sq};
+use crate::geometry::{Point, place, segment_segment_distance_sq};
 use crate::space::{Config, Interval};
+
+/// How large grippers are drawn, as a share of the object's length.
+pub const GRIPPER_SHARE: f64 = 0.06;
+
+/// The outlines of the grippers of an object held at both ends in `q`, each an open jaw of
+/// 4 points around one end (mouth toward the object, `size` deep and `size` wide): first
+/// the clamp's (behind `(x0, y0)` along `-theta0`), then the far one's (beyond the far end
+/// `(span, delta)` along its tangent `theta0 + phi`). Read from the configuration alone.
+fn gripper_outlines(q: &Config, size: f64) -> [[Point; 4]; 2] {
+    let frame = q.theta.sin_cos();
+    let far = place(&Point::new(q.span, q.delta), q.x, q.y, frame);
+    let jaw = |end: Point, angle: f64, behind: f64| {
+        let (s, c) = angle.sin_cos();
+        let (t, n) = (nalgebra::Vector2::new(c, s), nalgebra::Vector2::new(-s, c));
+        let (half, back) = (0.5 * size * n, behind * size * t);
+        [end + half, end + half - back, end - half - back, end - half]
+    };
+    [
+        jaw(Point::new(q.x, q.y), q.theta, 1.0),
+        jaw(far, q.theta + q.phi, -1.0),
+    ]
+}
 
 /// Halvings of a motion whose bound the quadratic model does not trust.
 const MAX_SPLITS: u32 = 6;
@@ -31,6 +53,8 @@ pub struct HeldModel {
     self_contact: Option<f64>,
     /// Which member of the analytic held beam seeds each solve.
     branch: elastica::HeldBranch,
+    /// Unstable equilibria have shapes too (`beamplan shape` shows them; planning never).
+    unstable_allowed: bool,
 }
 
 impl HeldModel {
@@ -46,6 +70,7 @@ impl HeldModel {
             samples,
             self_contact: None,
             branch: elastica::HeldBranch::Upper,
+            unstable_allowed: false,
         })
     }
 
@@ -55,6 +80,15 @@ impl HeldModel {
     /// sides at `phi = 0`).
     pub fn on_branch(self, branch: elastica::HeldBranch) -> HeldModel {
         HeldModel { branch, ..self }
+    }
+
+    /// The same model, giving unstable equilibria a shape too when `allowed` (to show them,
+    /// with their stability; a planner's model never does).
+    pub fn accepting_unstable(self, allowed: bool) -> HeldModel {
+        HeldModel {
+            unstable_allowed: allowed,
+            ..self
+        }
     }
 
     /// The same model, giving no shape to curves that touch themselves: two parts of the
@@ -68,6 +102,7 @@ impl HeldModel {
         }
     }
 
+    /// The rod's arc length.
     pub fn length(&self) -> f64 {
         self.length
     }
@@ -91,7 +126,7 @@ impl HeldModel {
         // decides: it agreed with the full test on 2000 of 2000 poses
         // (crates/elastica/NOTES.md) and can differ only within the last Newton
         // correction of a fold, and the full test would add 16 us to a 25 us solve.
-        if !screened_stable {
+        if !screened_stable && !self.unstable_allowed {
             return Err(unstable(&rod));
         }
         Ok(rod)
@@ -196,11 +231,29 @@ impl ShapeModel for HeldModel {
     /// 0.5 to 0.95 and `|phi| <= 0.8`; scenes go beyond); a motion with no equilibrium
     /// somewhere, or whose solves change branch, gets an infinite travel, so that it is
     /// never certified. The reach is the rod's length.
-    fn motion_bound(&self, a: &Config, b: &Config) -> MotionBound {
+    fn motion_bound(&self, a: &Config, b: &Config) -> Result<MotionBound, NoBound> {
         let pose = |q: &Config| [q.span, q.delta, q.phi];
-        MotionBound {
+        let travel = self.bound(pose(a), pose(b), 0).ok_or(NoBound::Motion)?;
+        Ok(MotionBound {
             reach: self.length,
-            travel: self.bound(pose(a), pose(b), 0).unwrap_or(f64::INFINITY),
+            travel,
+        })
+    }
+
+    fn equilibrium(&self, q: &Config) -> Result<Equilibrium, ShapeError> {
+        super::elastica::rod_equilibrium(&self.solve(q)?)
+    }
+
+    /// Both grippers, drawn [`GRIPPER_SHARE`] of the length deep and wide.
+    fn grippers(&self, q: &Config) -> Option<[[Point; 4]; 2]> {
+        Some(gripper_outlines(q, GRIPPER_SHARE * self.length))
+    }
+
+    /// The far end's Jacobi determinant over the straight rod's (0 when unstable).
+    fn stability_margin(&self, q: &Config) -> Option<f64> {
+        match self.solve(q).ok()?.stability().ok()? {
+            elastica::Stability::Stable { end_determinant } => Some(end_determinant),
+            elastica::Stability::Unstable { .. } => Some(0.0),
         }
     }
 

@@ -1,127 +1,55 @@
 //! Shape models: the one seam between a model of the object's shape and the rest of the
-//! program. Validity, planning, recordings and pictures see a model only through
-//! [`ShapeModel`]; a new model is added by implementing it (and naming it in
-//! [`ModelKind`]), touching nothing in validity or planning.
+//! program. Validity, planning, recordings, pictures and the command line see a model only
+//! through [`ShapeModel`] (and the few questions [`ObjectModel`] answers for all models);
+//! none of them names a model.
+//!
+//! This file is the one list: [`ObjectModel`] names every model, and [`ObjectModel::new`]
+//! is the one place that builds one from an [`ObjectDescription`] (what a scene file or
+//! the command line says about the object). The contract every model meets is
+//! [`ShapeModel`] (`contract.rs`). Adding a model: implement [`ShapeModel`] in a file of
+//! this module, and here add its `mod` line, a variant of [`ObjectModel`] (and its arm in
+//! `each_model!`), and its arm in the factory: a new [`ModelKind`] name for a new curve
+//! model, or a new [`ObjectDescription`] field for a wrapper such as a robot or contact
+//! pegs (the scene file's key for it is in `scene/file.rs`). `docs/architecture.md` walks
+//! through it.
 
 mod chain;
 mod contact;
+mod contract;
 mod elastica;
 mod fitting;
 mod graph;
 mod held;
+pub mod supports;
 
 use std::fmt;
 use std::str::FromStr;
 
 /// Why a shape could not be computed (every model's).
 pub use crate::beam::ShapeError;
+/// Which equilibrium an object held at both ends takes, where a pose has two.
+pub use ::elastica::HeldBranch;
 pub use chain::ChainModel;
 pub use contact::{ActiveContact, ContactModel, ContactPeg, Resting};
+pub use contract::{
+    Equilibrium, Loads, MotionBound, NoBound, Sampled, ShapeModel, Stability, motion_bounds,
+    world_curve,
+};
 pub use elastica::ElasticaModel;
-pub use fitting::{BeamCurve, ElasticaCurve, ModelCurve};
+pub use fitting::{ElasticaCurve, ModelCurve};
 pub use graph::GraphModel;
 pub use held::HeldModel;
 
+/// The analytic beam as a fitting curve (the robot's chain is fitted onto it).
+pub use fitting::BeamCurve;
+
+use beamplan_contacts::Peg;
+
 use crate::beam::BeamModel;
-use crate::geometry::{Point, place};
+use crate::geometry::Point;
 use crate::space::{Config, Interval};
 
-/// What the rest of the program needs from a shape model. The curve is in its local frame
-/// (clamped end at the origin, clamped tangent along +x). Every method reads only the
-/// configuration's deformation (`delta`, `phi`, and the span when held at both ends),
-/// except an object's that may rest on pegs ([`ContactModel`]): its shape depends on where
-/// the clamp is relative to them.
-pub trait ShapeModel {
-    /// How many points [`ShapeModel::sample_into`] gives.
-    fn samples(&self) -> usize;
-
-    /// Replaces `out` with the curve's sample points (first the clamped end at the
-    /// origin, last the free end) and returns how far the continuous curve can stray from
-    /// the polyline through them. The hot path of every state check.
-    ///
-    /// # Errors
-    /// When the deformation has no shape in this model.
-    fn sample_into(&self, q: &Config, out: &mut Vec<Point>) -> Result<Sampled, ShapeError>;
-
-    /// [`ShapeModel::sample_into`] with the points placed in the world at `q`'s clamp
-    /// (`p + R(theta) P`) into `world`; `local` is scratch. A model may do both in one
-    /// pass (the graph models do: the same points, bit for bit).
-    ///
-    /// # Errors
-    /// As [`ShapeModel::sample_into`].
-    fn sample_placed_into(
-        &self,
-        q: &Config,
-        local: &mut Vec<Point>,
-        world: &mut Vec<Point>,
-    ) -> Result<Sampled, ShapeError> {
-        let sampled = self.sample_into(q, local)?;
-        let frame = q.theta.sin_cos();
-        world.clear();
-        world.extend(local.iter().map(|p| place(p, q.x, q.y, frame)));
-        Ok(sampled)
-    }
-
-    /// `points` points along the curve, equally spaced in arc length, for drawing and
-    /// output.
-    ///
-    /// # Errors
-    /// As [`ShapeModel::sample_into`], or fewer than 2 points.
-    fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError>;
-
-    /// The curvature energy `CE = integral kappa^2 ds` of the curve (strain energy
-    /// `EI / 2 * CE`).
-    ///
-    /// # Errors
-    /// As [`ShapeModel::sample_into`].
-    fn energy(&self, q: &Config) -> Result<f64, ShapeError>;
-
-    /// Bounds on the curve's motion in its local frame while the deformation moves
-    /// linearly from `a`'s to `b`'s (a motion or any part of one: the bounds of a part
-    /// never exceed those of the whole, so they tighten as the part shrinks). Both ends
-    /// must have shapes.
-    fn motion_bound(&self, a: &Config, b: &Config) -> MotionBound;
-
-    /// Whether every deformation in the ranges can have a shape, as far as can be told
-    /// without solving for one (e.g. `|phi| < pi/2` for the graph models).
-    ///
-    /// # Errors
-    /// The first end condition of the ranges that cannot.
-    fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError>;
-
-    /// Whether [`ShapeModel::motion_bound`] is a bound, so that motions can be certified
-    /// (a robot's chain has none: its motions are checked discretely).
-    fn certifiable(&self) -> bool {
-        true
-    }
-
-    /// Whether a state can have no shape for reasons no motion bound covers (no stable
-    /// equilibrium between two that have one): certifying a motion then also checks its
-    /// states at the resolution, as the discrete check does.
-    fn shapes_checked_along_motions(&self) -> bool {
-        false
-    }
-}
-
-/// What [`ShapeModel::sample_into`] says about the sampled curve.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sampled {
-    /// No point of the continuous curve is farther than this from the polyline through the
-    /// samples.
-    pub chord_gap: f64,
-}
-
-/// Bounds on the curve's motion in its local frame while its deformation changes.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MotionBound {
-    /// No point of the curve is farther than this from the clamped end, all along.
-    pub reach: f64,
-    /// No point of the curve (matched by its parameter along the curve) moves more than
-    /// this over the whole change.
-    pub travel: f64,
-}
-
-/// The models a scene can name.
+/// The curve models a scene's `object.model` can name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum ModelKind {
     /// The paper's Eq. (18).
@@ -129,13 +57,15 @@ pub enum ModelKind {
     KohLiu,
     /// The exact small-deflection optimum (Eq. 32).
     Cubic,
-    /// The exact large-deflection rod (the free-end Euler elastica).
+    /// The exact large-deflection rod (the Euler elastica).
     Elastica,
 }
 
 impl ModelKind {
+    /// Every curve model, in the order messages list them.
     pub const ALL: [ModelKind; 3] = [ModelKind::KohLiu, ModelKind::Cubic, ModelKind::Elastica];
 
+    /// The name used in scene files and on the command line.
     pub fn name(self) -> &'static str {
         match self {
             ModelKind::KohLiu => "koh-liu",
@@ -175,10 +105,12 @@ impl clap::ValueEnum for ModelKind {
     }
 }
 
-/// The model of one object, as its scene (or the command line) chose it.
+/// The model of one object: the one list of models (built by [`ObjectModel::new`]).
 #[derive(Debug, Clone)]
 pub enum ObjectModel {
+    /// An analytic beam (Koh-Liu or cubic): a graph over the local x axis.
     Graph(GraphModel),
+    /// The free-end elastica.
     Elastica(ElasticaModel),
     /// An object held at both ends (the held elastica).
     Held(HeldModel),
@@ -188,111 +120,313 @@ pub enum ObjectModel {
     Contact(Box<ContactModel>),
 }
 
+/// `$body` with `$m` bound to the model inside each variant.
+macro_rules! each_model {
+    ($self:expr, $m:ident => $body:expr) => {
+        match $self {
+            ObjectModel::Graph($m) => $body,
+            ObjectModel::Elastica($m) => $body,
+            ObjectModel::Held($m) => $body,
+            ObjectModel::Chain($m) => $body,
+            ObjectModel::Contact($m) => $body,
+        }
+    };
+}
+
 impl ObjectModel {
-    /// The model `kind` of an object of `length` (the arc length, or the span when
-    /// `extensible`), sampled at `samples` points.
+    /// The model an object description asks for: the one factory.
+    ///
+    /// Held at both ends: the held elastica (on its branch, optionally forbidding
+    /// self-contact). Otherwise the curve model (`koh-liu`, `cubic`, or `elastica`, stable
+    /// only when `require_stable`), carried by a robot's chain when there is a robot, or
+    /// resting on the contact pegs when there are any.
     ///
     /// # Errors
-    /// An unusable length or sample count, or a model that is not available.
-    pub fn new(
-        kind: ModelKind,
-        length: f64,
-        extensible: bool,
-        samples: usize,
-    ) -> Result<ObjectModel, ShapeError> {
-        let graph = |model| GraphModel::new(model, length, extensible, samples);
-        match kind {
-            ModelKind::KohLiu => Ok(ObjectModel::Graph(graph(BeamModel::KohLiu)?)),
-            ModelKind::Cubic => Ok(ObjectModel::Graph(graph(BeamModel::Cubic)?)),
-            ModelKind::Elastica if extensible => Err(ShapeError::ExtensibleElastica),
-            ModelKind::Elastica => Ok(ObjectModel::Elastica(ElasticaModel::new(length, samples)?)),
+    /// An unusable length or sample count, an extensible elastica, a robot without
+    /// modules or with an unusable joint limit, or a contact peg the object cannot rest on.
+    pub fn new(object: &ObjectDescription) -> Result<ObjectModel, ShapeError> {
+        build(object)
+    }
+
+    /// A robot of `modules` equal modules (no joint limit) fitted onto this object's curve
+    /// (a robot's own curve, for a robot): what `plan --record-chain` draws.
+    ///
+    /// # Errors
+    /// No modules.
+    pub fn robot_on_curve(&self, modules: usize) -> Result<ChainModel, ShapeError> {
+        let curve = match self {
+            ObjectModel::Chain(robot) => robot.curve_model().clone(),
+            curve => curve.clone(),
+        };
+        ChainModel::new(curve, modules, None)
+    }
+}
+
+impl ObjectModel {
+    /// The model of an object that may rest on contact obstacles, for callers that need
+    /// its resting shapes themselves ([`ContactModel::rest`]); `None` for other objects.
+    pub fn contact_model(&self) -> Option<&ContactModel> {
+        match self {
+            ObjectModel::Contact(m) => Some(m),
+            _ => None,
         }
     }
 }
 
 impl ShapeModel for ObjectModel {
     fn samples(&self) -> usize {
-        match self {
-            ObjectModel::Graph(m) => m.samples(),
-            ObjectModel::Elastica(m) => m.samples(),
-            ObjectModel::Held(m) => m.samples(),
-            ObjectModel::Chain(m) => m.samples(),
-            ObjectModel::Contact(c) => c.samples(),
-        }
+        each_model!(self, m => m.samples())
     }
     #[inline]
     fn sample_into(&self, q: &Config, out: &mut Vec<Point>) -> Result<Sampled, ShapeError> {
-        match self {
-            ObjectModel::Graph(m) => m.sample_into(q, out),
-            ObjectModel::Elastica(m) => m.sample_into(q, out),
-            ObjectModel::Held(m) => m.sample_into(q, out),
-            ObjectModel::Chain(m) => m.sample_into(q, out),
-            ObjectModel::Contact(c) => c.sample_into(q, out),
-        }
+        each_model!(self, m => m.sample_into(q, out))
     }
+    #[inline]
     fn sample_placed_into(
         &self,
         q: &Config,
         local: &mut Vec<Point>,
         world: &mut Vec<Point>,
     ) -> Result<Sampled, ShapeError> {
-        match self {
-            ObjectModel::Graph(m) => m.sample_placed_into(q, local, world),
-            ObjectModel::Elastica(m) => m.sample_placed_into(q, local, world),
-            ObjectModel::Held(m) => m.sample_placed_into(q, local, world),
-            ObjectModel::Chain(m) => m.sample_placed_into(q, local, world),
-            ObjectModel::Contact(c) => c.sample_placed_into(q, local, world),
-        }
+        each_model!(self, m => m.sample_placed_into(q, local, world))
     }
     fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {
-        match self {
-            ObjectModel::Graph(m) => m.curve(q, points),
-            ObjectModel::Elastica(m) => m.curve(q, points),
-            ObjectModel::Held(m) => m.curve(q, points),
-            ObjectModel::Chain(m) => m.curve(q, points),
-            ObjectModel::Contact(c) => c.curve(q, points),
-        }
+        each_model!(self, m => m.curve(q, points))
     }
     fn energy(&self, q: &Config) -> Result<f64, ShapeError> {
-        match self {
-            ObjectModel::Graph(m) => m.energy(q),
-            ObjectModel::Elastica(m) => m.energy(q),
-            ObjectModel::Held(m) => m.energy(q),
-            ObjectModel::Chain(m) => m.energy(q),
-            ObjectModel::Contact(c) => c.energy(q),
-        }
+        each_model!(self, m => m.energy(q))
     }
     #[inline]
-    fn motion_bound(&self, a: &Config, b: &Config) -> MotionBound {
-        match self {
-            ObjectModel::Graph(m) => m.motion_bound(a, b),
-            ObjectModel::Elastica(m) => m.motion_bound(a, b),
-            ObjectModel::Held(m) => m.motion_bound(a, b),
-            ObjectModel::Chain(m) => m.motion_bound(a, b),
-            ObjectModel::Contact(c) => c.motion_bound(a, b),
-        }
-    }
-    fn certifiable(&self) -> bool {
-        match self {
-            ObjectModel::Chain(m) => m.certifiable(),
-            ObjectModel::Contact(m) => m.certifiable(),
-            _ => true,
-        }
-    }
-    fn shapes_checked_along_motions(&self) -> bool {
-        match self {
-            ObjectModel::Elastica(m) => m.shapes_checked_along_motions(),
-            ObjectModel::Held(m) => m.shapes_checked_along_motions(),
-            _ => false,
-        }
+    fn motion_bound(&self, a: &Config, b: &Config) -> Result<MotionBound, NoBound> {
+        each_model!(self, m => m.motion_bound(a, b))
     }
     fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError> {
+        each_model!(self, m => m.check_ranges(delta, phi))
+    }
+    fn shapes_checked_along_motions(&self) -> bool {
+        each_model!(self, m => m.shapes_checked_along_motions())
+    }
+    fn equilibrium(&self, q: &Config) -> Result<Equilibrium, ShapeError> {
+        each_model!(self, m => m.equilibrium(q))
+    }
+    fn contacts(&self, q: &Config) -> Option<Vec<ActiveContact>> {
+        each_model!(self, m => m.contacts(q))
+    }
+    fn grippers(&self, q: &Config) -> Option<[[Point; 4]; 2]> {
+        each_model!(self, m => m.grippers(q))
+    }
+    fn stability_margin(&self, q: &Config) -> Option<f64> {
+        each_model!(self, m => m.stability_margin(q))
+    }
+}
+
+/// How the object is held: the scene's `object.held`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Held {
+    /// Clamped at one end, the other free: `q = [x0, y0, theta0, delta, phi]`.
+    #[default]
+    One,
+    /// Held by two grippers: `q = [x0, y0, theta0, span, delta, phi]`, the second
+    /// gripper's pose relative to the first.
+    Both,
+}
+
+impl Held {
+    /// The name used in scene and path files.
+    pub fn name(self) -> &'static str {
         match self {
-            ObjectModel::Graph(m) => m.check_ranges(delta, phi),
-            ObjectModel::Elastica(m) => m.check_ranges(delta, phi),
-            ObjectModel::Held(m) => m.check_ranges(delta, phi),
-            ObjectModel::Chain(m) => m.check_ranges(delta, phi),
-            ObjectModel::Contact(c) => c.check_ranges(delta, phi),
+            Held::One => "one",
+            Held::Both => "both",
         }
     }
+}
+
+/// The names of `object.branch` (and `shape --branch`), the default first.
+pub const BRANCHES: [(&str, HeldBranch); 3] = [
+    ("upper", HeldBranch::Upper),
+    ("lower", HeldBranch::Lower),
+    ("least-energy", HeldBranch::LeastEnergy),
+];
+
+/// The branch called `name` in [`BRANCHES`].
+pub fn branch_named(name: &str) -> Option<HeldBranch> {
+    BRANCHES.iter().find(|(n, _)| *n == name).map(|&(_, b)| b)
+}
+
+/// `branch`'s name in [`BRANCHES`].
+pub fn branch_name(branch: HeldBranch) -> &'static str {
+    BRANCHES
+        .iter()
+        .find(|(_, b)| *b == branch)
+        .map_or("upper", |&(n, _)| n)
+}
+
+/// A hyper-redundant robot (a scene's `[robot]` table): equal rigid modules (width
+/// `2 radius`, round ends) fitted onto the object's curve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RobotSpec {
+    /// How many modules.
+    pub modules: usize,
+    /// Every relative joint angle within `[-limit, limit]` radians.
+    pub joint_limit: Option<f64>,
+}
+
+/// The outline of an obstacle the object may rest on, in world coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ContactShape {
+    /// A round peg.
+    Round {
+        /// Its centre.
+        center: Point,
+        /// Its radius.
+        radius: f64,
+    },
+    /// A convex block: its corners, counter-clockwise.
+    Block {
+        /// The corners.
+        corners: Vec<Point>,
+    },
+}
+
+/// An obstacle the object may rest on (a scene's `contact = true`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactObstacle {
+    /// Its index in the scene file's `[[obstacles]]` list (messages and path files name it).
+    pub obstacle: usize,
+    /// Its outline.
+    pub shape: ContactShape,
+}
+
+/// Everything that decides the object's model: its size, its curve model, how it is held,
+/// and what carries it or what it may rest on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectDescription {
+    /// Arc length (inextensible) or span (extensible).
+    pub length: f64,
+    /// Half-thickness: clearance to obstacles and bounds must exceed it.
+    pub radius: f64,
+    /// The curve model.
+    pub model: ModelKind,
+    /// Whether `length` is the span rather than the arc length (the beams only).
+    pub extensible: bool,
+    /// Points along the curve for collision checks.
+    pub samples: usize,
+    /// Held at one end (the far end free) or at both (two grippers).
+    pub held: Held,
+    /// Unstable equilibria have no shape (always true for scenes held at both ends: an
+    /// unstable equilibrium is not where a held cable rests).
+    pub require_stable: bool,
+    /// A curve that touches itself has no shape (held at both ends).
+    pub forbid_self_contact: bool,
+    /// Which equilibrium a pose held at both ends has, where it has two.
+    pub branch: HeldBranch,
+    /// A robot fitted onto the curve, planned instead of the curve itself.
+    pub robot: Option<RobotSpec>,
+    /// Obstacles the object may rest on.
+    pub contacts: Vec<ContactObstacle>,
+}
+
+impl ObjectDescription {
+    /// Points along the curve unless told otherwise.
+    pub const DEFAULT_SAMPLES: usize = 64;
+
+    /// An inextensible object of `length` with the curve model `model`, held at one end,
+    /// of radius 0 and the default sample count, carried by nothing and resting on nothing.
+    pub fn new(model: ModelKind, length: f64) -> ObjectDescription {
+        ObjectDescription {
+            length,
+            radius: 0.0,
+            model,
+            extensible: false,
+            samples: Self::DEFAULT_SAMPLES,
+            held: Held::One,
+            require_stable: false,
+            forbid_self_contact: false,
+            branch: HeldBranch::Upper,
+            robot: None,
+            contacts: Vec::new(),
+        }
+    }
+}
+
+/// [`ObjectModel::new`].
+fn build(o: &ObjectDescription) -> Result<ObjectModel, ShapeError> {
+    if o.held == Held::Both {
+        if o.extensible {
+            return Err(ShapeError::ExtensibleElastica);
+        }
+        let held = HeldModel::new(o.length, o.samples)?
+            .on_branch(o.branch)
+            .accepting_unstable(!o.require_stable);
+        return Ok(ObjectModel::Held(if o.forbid_self_contact {
+            held.forbid_self_contact(o.radius)
+        } else {
+            held
+        }));
+    }
+    if !o.contacts.is_empty() {
+        return resting_on(o).map(|m| ObjectModel::Contact(Box::new(m)));
+    }
+    let curve = match o.model {
+        ModelKind::KohLiu => ObjectModel::Graph(GraphModel::new(
+            BeamModel::KohLiu,
+            o.length,
+            o.extensible,
+            o.samples,
+        )?),
+        ModelKind::Cubic => ObjectModel::Graph(GraphModel::new(
+            BeamModel::Cubic,
+            o.length,
+            o.extensible,
+            o.samples,
+        )?),
+        ModelKind::Elastica if o.extensible => return Err(ShapeError::ExtensibleElastica),
+        ModelKind::Elastica => {
+            let rod = ElasticaModel::new(o.length, o.samples)?;
+            ObjectModel::Elastica(if o.require_stable {
+                rod.stable_only()
+            } else {
+                rod
+            })
+        }
+    };
+    match o.robot {
+        None => Ok(curve),
+        Some(r) => Ok(ObjectModel::Chain(Box::new(ChainModel::new(
+            curve,
+            r.modules,
+            r.joint_limit,
+        )?))),
+    }
+}
+
+/// The cubic resting on the description's contact obstacles: a round peg is the circle of
+/// its radius plus the object's, a block its outline moved out by the object's radius
+/// (corners rounded), both as the object's centre line sees them.
+fn resting_on(o: &ObjectDescription) -> Result<ContactModel, ShapeError> {
+    let refuse = |obstacle: usize, why: String| ShapeError::Contact { obstacle, why };
+    let pegs = o
+        .contacts
+        .iter()
+        .map(|c| {
+            if o.model != ModelKind::Cubic || o.robot.is_some() {
+                return Err(refuse(
+                    c.obstacle,
+                    "only the cubic held at one end (no robot) rests on pegs".into(),
+                ));
+            }
+            let peg = match &c.shape {
+                ContactShape::Round { center, radius } => {
+                    Ok(Peg::round(*center, radius + o.radius))
+                }
+                ContactShape::Block { corners } => Peg::rounded_polygon(corners, o.radius),
+            };
+            peg.map(|peg| ContactPeg {
+                obstacle: c.obstacle,
+                peg,
+            })
+            .map_err(|e| refuse(c.obstacle, e.to_string()))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    ContactModel::new(o.length, o.extensible, o.samples, pegs)
 }

@@ -7,7 +7,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::{Outcome, Query, RrtConnect, Termination, solve};
 use crate::space::{Config, StateSpace};
-use crate::validity::{Certificate, CheckCounts, Invalidity, Uncertified, Validity};
+use crate::validity::{Certify, Uncertified};
 
 /// Iterations a repair search may take.
 const REPAIR_ITERATIONS: u64 = 20_000;
@@ -15,6 +15,7 @@ const REPAIR_ITERATIONS: u64 = 20_000;
 /// A path whose every motion is certified.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CertifiedPath {
+    /// Start to goal.
     pub path: Vec<Config>,
     /// The least clearance margin certified along it (clearance minus the object's radius
     /// and the polyline's chord gap).
@@ -26,45 +27,29 @@ pub struct CertifiedPath {
 /// Why a path could not be certified.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CertifyError {
+    /// The deadline passed first.
     #[error("the time limit passed while certifying the path")]
     TimedOut,
     #[error(
         "motion {motion} could not be certified ({why}) and no certified detour was found within {REPAIR_ITERATIONS} iterations"
     )]
-    Unrepairable { motion: usize, why: Uncertified },
-}
-
-/// A validity whose motion check certifies (for repairs and for work after a lazy search).
-pub struct Certifying<'v, V>(pub &'v mut V);
-
-impl<V: Validity> Validity for Certifying<'_, V> {
-    fn check_state(&mut self, q: &Config) -> Result<(), Invalidity> {
-        self.0.check_state(q)
-    }
-    fn is_valid(&mut self, q: &Config) -> bool {
-        self.0.is_valid(q)
-    }
-    fn check_motion(&mut self, a: &Config, b: &Config) -> bool {
-        self.0.check_certified(a, b)
-    }
-    fn certify(&mut self, a: &Config, b: &Config) -> Result<Certificate, Uncertified> {
-        self.0.certify(a, b)
-    }
-    fn check_certified(&mut self, a: &Config, b: &Config) -> bool {
-        self.0.check_certified(a, b)
-    }
-    fn counts(&self) -> CheckCounts {
-        self.0.counts()
-    }
+    /// A motion could be neither certified nor repaired.
+    Unrepairable {
+        /// The motion's index along the path.
+        motion: usize,
+        /// Why it could not be certified.
+        why: Uncertified,
+    },
 }
 
 /// Certifies every motion of `path` (start to goal, every state valid), repairing those
 /// that fail with a certified RRT-Connect between their ends (extension `step`, random
-/// stream `rng`). Deterministic unless the deadline passes.
+/// stream `rng`; `validity`'s motion check certifies). Deterministic unless the deadline
+/// passes.
 ///
 /// # Errors
 /// The deadline passed, or a motion could be neither certified nor repaired.
-pub fn certify_path<S: StateSpace, V: Validity>(
+pub fn certify_path<S: StateSpace, V: Certify>(
     space: &S,
     validity: &mut V,
     path: &[Config],
@@ -88,8 +73,14 @@ pub fn certify_path<S: StateSpace, V: Validity>(
             }
             Err(Uncertified::Deadline { .. }) => return Err(CertifyError::TimedOut),
             Err(why) => {
-                let detour = repair(space, validity, &w[0], &w[1], step, rng, termination)
-                    .ok_or(CertifyError::Unrepairable { motion, why })?;
+                let Some(detour) = repair(space, validity, &w[0], &w[1], step, rng, termination)
+                else {
+                    // A repair the deadline stopped is the deadline's, not the motion's.
+                    if termination.out_of_time() {
+                        return Err(CertifyError::TimedOut);
+                    }
+                    return Err(CertifyError::Unrepairable { motion, why });
+                };
                 certified.margin = certified.margin.min(detour.margin);
                 certified.path.extend_from_slice(&detour.path[1..]);
                 certified.repaired += 1;
@@ -100,7 +91,7 @@ pub fn certify_path<S: StateSpace, V: Validity>(
 }
 
 /// A certified path from `a` to `b`, with its margin.
-fn repair<S: StateSpace, V: Validity>(
+fn repair<S: StateSpace, V: Certify>(
     space: &S,
     validity: &mut V,
     a: &Config,
@@ -109,8 +100,7 @@ fn repair<S: StateSpace, V: Validity>(
     rng: &mut ChaCha8Rng,
     termination: &Termination,
 ) -> Option<CertifiedPath> {
-    let mut certifying = Certifying(validity);
-    let mut query = Query::new(space, &mut certifying, *a, *b, step, rng.random());
+    let mut query = Query::new(space, &mut *validity, *a, *b, step, rng.random());
     let plan = solve(
         &mut RrtConnect,
         &mut query,

@@ -4,8 +4,7 @@
 //! state and motion valid.
 
 use super::{OptimizationObjective, Termination};
-use crate::placement::densify;
-use crate::space::{Config, Deformations, Interval, StateSpace};
+use crate::space::{Config, Deformations, Interval, StateSpace, densify};
 use crate::validity::Validity;
 
 /// Lattice values per axis of (delta, phi).

@@ -4,8 +4,9 @@
 //! interpolation), a [`Validity`] (state and motion checks), an
 //! [`OptimizationObjective`], a [`Termination`] condition, a [`Planner`] and an
 //! [`Outcome`]. Planners are generic over the space and the validity, so the hot path is
-//! monomorphised. Every decision depends only on the seed and on deterministic budgets;
-//! the clock only caps a run, and a run it cut short says so.
+//! monomorphised. Every decision depends only on the seed and on deterministic budgets
+//! until the time limit passes; past it the search stops and motion checks give up (as
+//! invalid), and a result that either changed says it was cut short.
 
 mod certify;
 mod energy_pass;
@@ -18,22 +19,24 @@ mod registry;
 mod rrt;
 mod rrt_connect;
 mod rrt_star;
+mod settings;
 mod shortcut;
 mod termination;
 mod tree;
 mod two_stage;
 
-pub use certify::{CertifiedPath, CertifyError, Certifying, certify_path};
+pub use certify::{CertifiedPath, CertifyError, certify_path};
 pub use energy_pass::lower_energy;
 pub use nearest::NearestTree;
 pub use objective::{Objective, OptimizationObjective};
-pub use pipeline::{PlanRequest, Planned, plan_scene};
+pub use pipeline::{PlanRequest, Planned, PlanningProblem, Uncertifiable, plan};
 pub use prm::Prm;
 pub use query::Query;
-pub use registry::AnyPlanner;
+pub use registry::{Algorithm, AnyPlanner};
 pub use rrt::Rrt;
 pub use rrt_connect::RrtConnect;
 pub use rrt_star::RrtStar;
+pub use settings::{MotionCheck, ObjectiveKind, UnknownName};
 pub use shortcut::{SHORTCUT_ATTEMPTS, shortcut};
 pub use termination::{Stop, Termination};
 pub use two_stage::TwoStage;
@@ -44,7 +47,50 @@ use crate::space::{Config, StateSpace};
 use crate::validity::{Invalidity, Validity};
 
 /// A planner: solves a query under a termination condition.
+///
+/// A planner sees the problem only through its [`Query`]: the space (sampling, distance,
+/// interpolation), the validity (state and motion checks) and the random stream. It stops
+/// when [`Termination::stop`] says so and reports what it found as a [`Search`]; [`solve`]
+/// checks the ends and counts the work around it.
+///
+/// # Example
+/// The simplest planner: the straight motion, if it is valid.
+/// ```
+/// use beamplan::planning::{Outcome, Planner, Query, Search, Termination, solve};
+/// use beamplan::scene::Scene;
+/// use beamplan::space::StateSpace;
+/// use beamplan::validity::Validity;
+///
+/// struct Straight;
+///
+/// impl Planner for Straight {
+///     fn name(&self) -> &'static str {
+///         "straight"
+///     }
+///     fn search<S: StateSpace, V: Validity>(
+///         &mut self,
+///         query: &mut Query<S, V>,
+///         _: &Termination,
+///     ) -> Search {
+///         let valid = query.validity.check_motion(&query.start, &query.goal);
+///         Search {
+///             path: valid.then(|| vec![query.start, query.goal]),
+///             iterations: 1,
+///             graph_size: 2,
+///             stopped: None,
+///         }
+///     }
+/// }
+///
+/// let scene = Scene::load(std::path::Path::new("scenes/fig11-open.toml")).unwrap();
+/// let mut checker = scene.discrete_checker();
+/// let mut query = Query::new(&scene.space, &mut checker, scene.start, scene.goal, 0.3, 0);
+/// let plan = solve(&mut Straight, &mut query, &Termination::none());
+/// assert_eq!(plan.outcome, Outcome::Solved);
+/// assert_eq!(plan.path, vec![scene.start, scene.goal]);
+/// ```
 pub trait Planner {
+    /// The planner's name, as scene files and the command line write it.
     fn name(&self) -> &'static str;
 
     /// Searches from the query's start to its goal (both already checked valid).
@@ -60,6 +106,7 @@ pub trait Planner {
 pub struct Search {
     /// Start to goal, every motion valid by the query's motion check; `None` if not found.
     pub path: Option<Vec<Config>>,
+    /// Iterations the search made.
     pub iterations: u64,
     /// Nodes of the tree(s) or roadmap.
     pub graph_size: usize,
@@ -68,7 +115,7 @@ pub struct Search {
     pub stopped: Option<Stop>,
 }
 
-/// What a planner reports while it searches, for recordings ([`crate::recording`]); every
+/// What a planner reports while it searches, for recordings ([`crate::output::recording`]); every
 /// method does nothing unless overridden. Events carry no decisions back, so an observed
 /// run takes exactly the path an unobserved one does.
 pub trait SearchObserver {
@@ -83,10 +130,13 @@ pub trait SearchObserver {
 /// How a run ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Outcome {
+    /// A path was found.
     Solved,
     /// No path: the budget or the deadline came first.
     Unsolved(Stop),
+    /// The start is not a valid state.
     InvalidStart(Invalidity),
+    /// The goal is not a valid state.
     InvalidGoal(Invalidity),
     /// A lazy search's path had a motion that could be neither certified nor repaired.
     Uncertified(certify::CertifyError),
@@ -95,19 +145,26 @@ pub enum Outcome {
 /// What a run did.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Stats {
+    /// Iterations the search made.
     pub iterations: u64,
     /// Nodes of the tree(s) or roadmap.
     pub graph_size: usize,
+    /// Shapes checked, motion checks included.
     pub states_checked: u64,
+    /// Motions checked.
     pub motions_checked: u64,
+    /// Seconds of search.
     pub time_s: f64,
 }
 
 /// A run's result: the outcome and, when solved, the search's path from start to goal.
 #[derive(Debug, Clone)]
 pub struct Plan {
+    /// How the run ended.
     pub outcome: Outcome,
+    /// Start to goal (empty unless solved).
     pub path: Vec<Config>,
+    /// The work done.
     pub stats: Stats,
     /// The deadline stopped the search before its budget (an anytime planner's path is
     /// then the best found so far).

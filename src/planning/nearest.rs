@@ -24,6 +24,7 @@ fn squared_distance<const K: usize>(a: &[f64; K], b: &[f64; K]) -> f64 {
 }
 
 impl<const K: usize> NearestTree<K> {
+    /// An empty tree.
     pub fn new() -> NearestTree<K> {
         NearestTree {
             tree: MutableKdTree::default(),

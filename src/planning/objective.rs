@@ -3,8 +3,8 @@
 //! discretisation of its integral along a motion, used by RRT*, the deformation pass, the
 //! path statistics and the recordings.
 
+use super::ObjectiveKind;
 use crate::model::ShapeModel;
-use crate::settings::ObjectiveKind;
 use crate::space::{Config, StateSpace};
 
 /// A cost to minimise over paths.
@@ -37,6 +37,7 @@ pub struct Objective<'a> {
 }
 
 impl<'a> Objective<'a> {
+    /// The objective `kind` on `space` and `model`, integrating energies in steps of at most `spacing` configuration distance.
     pub fn new(
         kind: ObjectiveKind,
         space: &'a dyn StateSpace,
@@ -51,6 +52,7 @@ impl<'a> Objective<'a> {
         }
     }
 
+    /// Which cost it is.
     pub fn kind(&self) -> ObjectiveKind {
         self.kind
     }
@@ -60,6 +62,7 @@ impl<'a> Objective<'a> {
         Objective { kind, ..*self }
     }
 
+    /// Largest configuration distance of one step of the energy integral.
     pub fn spacing(&self) -> f64 {
         self.spacing
     }

@@ -1,26 +1,45 @@
-//! One planning run on a scene as `beamplan plan` and `beamplan bench` make it: the search,
-//! its certification (lazy mode), and the post-processing every planner's path gets, in
-//! one place.
+//! One planning run as `beamplan plan` and `beamplan bench` make it: the search, its
+//! certification (lazy mode), and the post-processing every planner's path gets, in one
+//! place.
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::certify::{CertifyError, Certifying, certify_path};
+use super::certify::{CertifyError, certify_path};
 use super::{
-    AnyPlanner, Objective, OptimizationObjective, Outcome, Plan, Query, SHORTCUT_ATTEMPTS,
-    SearchObserver, Stop, Termination, default_step, lower_energy, shortcut, solve,
+    Algorithm, AnyPlanner, MotionCheck, Objective, ObjectiveKind, OptimizationObjective, Outcome,
+    Plan, Query, SHORTCUT_ATTEMPTS, SearchObserver, Stop, Termination, default_step, lower_energy,
+    shortcut, solve,
 };
-use crate::model::{ShapeError, ShapeModel};
-use crate::scene::Scene;
-use crate::settings::{Algorithm, MotionCheck, ObjectiveKind};
-use crate::space::Config;
-use crate::space::ConfigSpace;
-use crate::validity::{Validity, ValidityChecker};
+use crate::model::{ShapeModel, motion_bounds};
+use crate::space::{Config, ConfigSpace};
+use crate::validity::{
+    CertifiedMotion, Certify, Checker, DiscreteMotion, MotionValidator, Problem, StateChecker,
+    Validity,
+};
+
+/// What a planning run needs: the validity problem, the object's model, its configuration
+/// space and the query's ends.
+#[derive(Debug, Clone, Copy)]
+pub struct PlanningProblem<'a, M> {
+    /// Workspace, obstacles, radius and resolution.
+    pub problem: &'a Problem,
+    /// The object's shape model.
+    pub model: &'a M,
+    /// Where configurations are sampled, and how far apart they are.
+    pub space: ConfigSpace,
+    /// Where the path starts.
+    pub start: Config,
+    /// Where it ends.
+    pub goal: Config,
+}
 
 /// What to run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlanRequest {
+    /// Which planner.
     pub algorithm: Algorithm,
+    /// The random stream's seed: the same seed gives the same path.
     pub seed: u64,
     /// Seconds for the whole run (search, certification and post-processing).
     pub time_limit: f64,
@@ -30,26 +49,17 @@ pub struct PlanRequest {
     pub lower_energy: bool,
     /// Stop an anytime planner at its first solution (benchmarks measure the time to it).
     pub first_solution: bool,
+    /// How motions are checked.
     pub motion_check: MotionCheck,
-    /// The extension step (configuration distance); `None`: the scene's.
+    /// The extension step (configuration distance); `None`: a third of the object's length.
     pub range: Option<f64>,
 }
 
-impl PlanRequest {
-    /// The scene's own planner, seed, time limit and motion check.
-    pub fn for_scene(scene: &Scene) -> PlanRequest {
-        PlanRequest {
-            algorithm: scene.planner.algorithm,
-            seed: scene.planner.seed,
-            time_limit: scene.planner.time_limit,
-            objective: None,
-            lower_energy: false,
-            first_solution: false,
-            motion_check: scene.planner.motion_check,
-            range: None,
-        }
-    }
-}
+/// A request to certify motions of a model that bounds none (a robot, an object resting on
+/// pegs); the message is the model's reason.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct Uncertifiable(pub &'static str);
 
 /// A run's result.
 #[derive(Debug, Clone)]
@@ -65,8 +75,9 @@ pub struct Planned {
     pub path: Vec<Config>,
     /// Configuration distance along `path`.
     pub length: f64,
-    /// Curvature energy integrated along `path` over configuration distance.
+    /// The energy integrated along `path` over configuration distance.
     pub energy: f64,
+    /// How motions were checked.
     pub motion_check: MotionCheck,
     /// The least clearance margin certified along `path` (`None` in discrete mode).
     pub certified_margin: Option<f64>,
@@ -80,67 +91,182 @@ pub struct Planned {
 }
 
 impl Planned {
+    /// Whether a path was found (and, unless discrete, certified).
     pub fn solved(&self) -> bool {
         self.plan.outcome == Outcome::Solved
     }
 }
 
-/// Plans `scene` as `request` says; `observer`, if any, watches the search. Deterministic
-/// for the request's seed unless the time limit cuts it short (the result says so).
+/// Plans `problem` as `request` says; `observer`, if any, watches the search.
+/// Deterministic for the request's seed unless the time limit cuts it short (the result
+/// says so).
 ///
 /// # Errors
-/// When the scene's object cannot form shapes (a loaded scene always can), or a robot's
-/// motions are to be certified.
-pub fn plan_scene(
-    scene: &Scene,
+/// [`Uncertifiable`] when motions are to be certified (lazy or certified) and the model
+/// bounds none.
+///
+/// # Example
+/// ```
+/// use beamplan::planning::{Algorithm, MotionCheck, PlanRequest, PlanningProblem, plan};
+/// use beamplan::scene::Scene;
+/// let scene = Scene::load(std::path::Path::new("scenes/fig11-open.toml")).unwrap();
+/// let request = PlanRequest {
+///     algorithm: Algorithm::RrtConnect,
+///     seed: 0,
+///     time_limit: 10.0,
+///     objective: None,
+///     lower_energy: false,
+///     first_solution: false,
+///     motion_check: MotionCheck::Lazy,
+///     range: None,
+/// };
+/// let planned = plan(&scene.planning_problem(), &request, None).unwrap();
+/// assert!(planned.solved() && planned.certified_margin.unwrap() > 0.0);
+/// assert_eq!(planned.path.first(), Some(&scene.start));
+/// assert_eq!(planned.path.last(), Some(&scene.goal));
+/// ```
+pub fn plan<M: ShapeModel>(
+    problem: &PlanningProblem<'_, M>,
     request: &PlanRequest,
     observer: Option<&mut dyn SearchObserver>,
-) -> Result<Planned, ShapeError> {
+) -> Result<Planned, Uncertifiable> {
     let deadline = Termination::none().time_limit(request.time_limit);
-    let mut checker = ValidityChecker::new(scene)?
-        .with_motion_check(request.motion_check)
-        .with_deadline(deadline.deadline());
-    let model = scene.model()?;
-    if request.motion_check != MotionCheck::Discrete && !model.certifiable() {
-        return Err(ShapeError::Uncertifiable {
-            model: scene.uncertifiable_model(),
-        });
+    if request.motion_check != MotionCheck::Discrete {
+        motion_bounds(problem.model, &problem.start).map_err(Uncertifiable)?;
     }
-    let space = scene.space();
-    let step = request
-        .range
-        .unwrap_or_else(|| default_step(scene.object.length, scene.planner.resolution));
-    let mut planner = AnyPlanner::new(request.algorithm, space.deformation_ranges());
-    let kind = request
-        .objective
-        .unwrap_or_else(|| planner.default_objective());
-    let spacing = step / 2.0;
-    let objective = Objective::new(kind, &space, &model, spacing);
-    let termination = if request.first_solution {
-        deadline.first_solution()
-    } else {
-        deadline
-    };
-    let mut plan = {
-        let mut query = Query::new(
-            &space,
-            &mut checker,
-            scene.start,
-            scene.goal,
+    let states = StateChecker::new(problem.problem, problem.model);
+    let resolution = problem.problem.resolution;
+    let discrete =
+        DiscreteMotion::new(problem.space, resolution).with_deadline(deadline.deadline());
+    let certified =
+        CertifiedMotion::new(problem.space, resolution).with_deadline(deadline.deadline());
+    let run = Run::new(problem, request, deadline);
+    Ok(match request.motion_check {
+        MotionCheck::Discrete => {
+            let mut checker = Checker::new(states, discrete);
+            let plan = run.search(&mut checker, observer);
+            run.finish(&mut checker, plan, 0, |_, _| None)
+        }
+        MotionCheck::Certified => {
+            let mut checker = Checker::new(states, certified);
+            let plan = run.search(&mut checker, observer);
+            run.finish(&mut checker, plan, 0, least_margin)
+        }
+        MotionCheck::Lazy => {
+            let mut searching = Checker::new(states, discrete);
+            let mut plan = run.search(&mut searching, observer);
+            // The search's checks that gave up at the deadline are not the certifier's.
+            plan.cut_short |= plan.outcome == Outcome::Solved && searching.motions.gave_up();
+            let mut checker = searching.with_motions(certified);
+            let repaired = run.certify(&mut checker, &mut plan);
+            run.finish(&mut checker, plan, repaired, least_margin)
+        }
+    })
+}
+
+/// The least margin certified along `path`'s motions (none when the deadline cuts that
+/// short).
+fn least_margin<M: ShapeModel>(
+    checker: &mut Checker<'_, M, CertifiedMotion>,
+    path: &[Config],
+) -> Option<f64> {
+    path.windows(2)
+        .map(|w| checker.certify(&w[0], &w[1]).map(|c| c.margin))
+        .collect::<Result<Vec<f64>, _>>()
+        .ok()
+        .map(|margins| margins.into_iter().fold(f64::INFINITY, f64::min))
+}
+
+/// The parts of one run that every motion check shares.
+struct Run<'a, M> {
+    problem: &'a PlanningProblem<'a, M>,
+    request: &'a PlanRequest,
+    deadline: Termination,
+    step: f64,
+    objective_kind: ObjectiveKind,
+    /// The post-processing's random stream (also the repairs').
+    rng: std::cell::RefCell<ChaCha8Rng>,
+}
+
+impl<'a, M: ShapeModel> Run<'a, M> {
+    fn new(
+        problem: &'a PlanningProblem<'a, M>,
+        request: &'a PlanRequest,
+        deadline: Termination,
+    ) -> Run<'a, M> {
+        let step = request
+            .range
+            .unwrap_or_else(|| default_step(problem.space.length(), problem.problem.resolution));
+        let objective_kind = request
+            .objective
+            .unwrap_or_else(|| request.algorithm.default_objective());
+        Run {
+            problem,
+            request,
+            deadline,
             step,
-            request.seed,
+            objective_kind,
+            rng: std::cell::RefCell::new(ChaCha8Rng::seed_from_u64(request.seed ^ 0x5eed_5407)),
+        }
+    }
+
+    fn objective(&self) -> Objective<'_> {
+        Objective::new(
+            self.objective_kind,
+            &self.problem.space,
+            self.problem.model,
+            self.step / 2.0,
+        )
+    }
+
+    /// The search, with `validity`'s motion checks.
+    fn search<V: Validity>(
+        &self,
+        validity: &mut V,
+        observer: Option<&mut dyn SearchObserver>,
+    ) -> Plan {
+        let mut planner = AnyPlanner::new(
+            self.request.algorithm,
+            self.problem.space.deformation_ranges(),
+        );
+        let termination = if self.request.first_solution {
+            self.deadline.first_solution()
+        } else {
+            self.deadline
+        };
+        let objective = self.objective();
+        let mut query = Query::new(
+            &self.problem.space,
+            validity,
+            self.problem.start,
+            self.problem.goal,
+            self.step,
+            self.request.seed,
         )
         .with_objective(&objective);
         // Reborrowed: a trait object's lifetime behind `&mut` only shortens by coercion.
         query.observer = observer.map(|o| -> &mut dyn SearchObserver { o });
         solve(&mut planner, &mut query, &termination)
-    };
-    let mut rng = ChaCha8Rng::seed_from_u64(request.seed ^ 0x5eed_5407);
-    let mut repaired = 0;
-    if plan.outcome == Outcome::Solved && request.motion_check == MotionCheck::Lazy {
+    }
+
+    /// Lazy mode: certifies the search's path, repairing motions that fail; counts the work
+    /// into the search's statistics. Returns how many motions were repaired.
+    fn certify<C: Certify>(&self, checker: &mut C, plan: &mut Plan) -> usize {
+        if plan.outcome != Outcome::Solved {
+            return 0;
+        }
         let certifying = std::time::Instant::now();
-        let before = checker.counts;
-        match certify_path(&space, &mut checker, &plan.path, step, &mut rng, &deadline) {
+        let before = checker.counts();
+        let mut repaired = 0;
+        let result = certify_path(
+            &self.problem.space,
+            checker,
+            &plan.path,
+            self.step,
+            &mut self.rng.borrow_mut(),
+            &self.deadline,
+        );
+        match result {
             Ok(certified) => {
                 plan.path = certified.path;
                 repaired = certified.repaired;
@@ -148,99 +274,90 @@ pub fn plan_scene(
             Err(CertifyError::TimedOut) => plan.outcome = Outcome::Unsolved(Stop::Deadline),
             Err(e @ CertifyError::Unrepairable { .. }) => plan.outcome = Outcome::Uncertified(e),
         }
-        plan.stats.states_checked += checker.counts.states - before.states;
-        plan.stats.motions_checked += checker.counts.motions - before.motions;
+        let after = checker.counts();
+        plan.stats.states_checked += after.states - before.states;
+        plan.stats.motions_checked += after.motions - before.motions;
         // The search's time (setup excluded, as OMPL's `solve()`) and its certification.
         plan.stats.time_s += certifying.elapsed().as_secs_f64();
+        repaired
     }
-    let post_started = std::time::Instant::now();
-    let solved = plan.outcome == Outcome::Solved;
-    let raw = if solved {
-        plan.path.clone()
-    } else {
-        Vec::new()
-    };
-    let mut path = raw.clone();
-    let mut cut_short = plan.cut_short;
-    let mut certified_margin = None;
-    if solved {
-        let post = PostProcess {
-            objective: &objective,
-            space: &space,
-            lower_energy: request.lower_energy,
-            termination: deadline.deadline_only(),
-        };
-        // After a lazy search, every accepted change is certified too.
-        let completed = if request.motion_check == MotionCheck::Discrete {
-            post.run(&mut checker, &mut path, &mut rng)
+
+    /// The post-processing (with `checker`'s motion checks) and the result; `margin` gives
+    /// the least margin certified along the final path, if the mode certifies.
+    fn finish<'c, N: ShapeModel, V: MotionValidator>(
+        &self,
+        checker: &mut Checker<'c, N, V>,
+        plan: Plan,
+        repaired: usize,
+        margin: impl FnOnce(&mut Checker<'c, N, V>, &[Config]) -> Option<f64>,
+    ) -> Planned {
+        let post_started = std::time::Instant::now();
+        let solved = plan.outcome == Outcome::Solved;
+        let raw = if solved {
+            plan.path.clone()
         } else {
-            post.run(&mut Certifying(&mut checker), &mut path, &mut rng)
+            Vec::new()
         };
-        cut_short |= !completed;
-        // Every motion was certified when it was accepted; certifying them again gives
-        // the least margin (none when the deadline cuts that short).
-        if request.motion_check.certifies() {
-            certified_margin = path
-                .windows(2)
-                .map(|w| checker.certify(&w[0], &w[1]).map(|c| c.margin))
-                .collect::<Result<Vec<f64>, _>>()
-                .ok()
-                .map(|margins| margins.into_iter().fold(f64::INFINITY, f64::min));
+        let mut path = raw.clone();
+        let mut cut_short = plan.cut_short;
+        let mut certified_margin = None;
+        let objective = self.objective();
+        if solved {
+            let completed = self.post_process(checker, &objective, &mut path);
+            // A motion check that gave up at the deadline answered "invalid": the result
+            // may differ from an unhurried run's.
+            cut_short |= !completed || checker.motions.gave_up();
+            // Every motion was certified when it was accepted; certifying them again gives
+            // the least margin.
+            certified_margin = margin(checker, &path);
+        }
+        Planned {
+            length: objective
+                .with_kind(ObjectiveKind::PathLength)
+                .path_cost(&path),
+            energy: objective
+                .with_kind(ObjectiveKind::Deformation)
+                .path_cost(&path),
+            plan,
+            raw,
+            path,
+            motion_check: self.request.motion_check,
+            certified_margin,
+            repaired,
+            cut_short,
+            post_s: post_started.elapsed().as_secs_f64(),
         }
     }
-    Ok(Planned {
-        length: objective
-            .with_kind(ObjectiveKind::PathLength)
-            .path_cost(&path),
-        energy: objective
-            .with_kind(ObjectiveKind::Deformation)
-            .path_cost(&path),
-        plan,
-        raw,
-        path,
-        motion_check: request.motion_check,
-        certified_margin,
-        repaired,
-        cut_short,
-        post_s: post_started.elapsed().as_secs_f64(),
-    })
-}
 
-/// The work after a search.
-struct PostProcess<'a> {
-    objective: &'a Objective<'a>,
-    space: &'a ConfigSpace,
-    lower_energy: bool,
-    termination: Termination,
-}
-
-impl PostProcess<'_> {
     /// Shortcutting (unless the objective is an energy, which shortcutting would undo: it
     /// only shortens) and, when asked, the energy pass, with `validity`'s motion checks.
     /// `false` when the deadline cut it short (the path is then valid as far as it got).
-    fn run<V: Validity>(
+    fn post_process<V: Validity>(
         &self,
         validity: &mut V,
+        objective: &Objective<'_>,
         path: &mut Vec<Config>,
-        rng: &mut ChaCha8Rng,
     ) -> bool {
-        if self.objective.kind() == ObjectiveKind::PathLength
-            && !shortcut(validity, path, rng, SHORTCUT_ATTEMPTS, &self.termination)
+        let termination = self.deadline.deadline_only();
+        let rng = &mut self.rng.borrow_mut();
+        if objective.kind() == ObjectiveKind::PathLength
+            && !shortcut(validity, path, rng, SHORTCUT_ATTEMPTS, &termination)
         {
             return false;
         }
-        if !self.lower_energy {
+        if !self.request.lower_energy {
             return true;
         }
-        let energy = self.objective.with_kind(ObjectiveKind::Deformation);
+        let energy = objective.with_kind(ObjectiveKind::Deformation);
+        let space = &self.problem.space;
         match lower_energy(
-            self.space,
+            space,
             validity,
             &energy,
             path,
-            self.space.deformation_ranges(),
-            self.objective.spacing(),
-            &self.termination,
+            space.deformation_ranges(),
+            objective.spacing(),
+            &termination,
         ) {
             Some(lowered) => {
                 *path = lowered;

@@ -22,10 +22,12 @@ pub struct Prm {
 }
 
 impl Prm {
+    /// An empty roadmap.
     pub fn new() -> Prm {
         Prm::default()
     }
 
+    /// How many nodes the roadmap has.
     pub fn size(&self) -> usize {
         self.nodes.len()
     }

@@ -10,12 +10,17 @@ use crate::validity::Validity;
 
 /// One planning query.
 pub struct Query<'a, S, V> {
+    /// Where configurations are sampled and how they move.
     pub space: &'a S,
+    /// State and motion validity.
     pub validity: &'a mut V,
+    /// Where the path starts.
     pub start: Config,
+    /// Where it ends.
     pub goal: Config,
     /// Largest configuration distance one extension covers.
     pub step: f64,
+    /// The search's random stream (from the seed).
     pub rng: ChaCha8Rng,
     /// What optimising planners minimise (and the two-stage planner's deformation pass);
     /// `None` is the configuration path length.
@@ -25,6 +30,7 @@ pub struct Query<'a, S, V> {
 }
 
 impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
+    /// The query from `start` to `goal` in `space`, checked by `validity`, extending by at most `step`, drawing from the stream of `seed`.
     pub fn new(
         space: &'a S,
         validity: &'a mut V,
@@ -45,11 +51,13 @@ impl<'a, S: StateSpace, V: Validity> Query<'a, S, V> {
         }
     }
 
+    /// The same query, telling `observer` what the search does.
     pub fn with_observer(mut self, observer: &'a mut dyn SearchObserver) -> Self {
         self.observer = Some(observer);
         self
     }
 
+    /// The same query, minimising `objective` (optimising planners).
     pub fn with_objective(mut self, objective: &'a dyn OptimizationObjective) -> Self {
         self.objective = Some(objective);
         self

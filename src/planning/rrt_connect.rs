@@ -7,6 +7,7 @@ use super::{Planner, Query, Search, Termination};
 use crate::space::{Config, StateSpace};
 use crate::validity::Validity;
 
+/// RRT-Connect: two trees, each extended toward samples in turn and the other greedily toward it.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct RrtConnect;
 

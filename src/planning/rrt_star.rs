@@ -14,8 +14,11 @@ use crate::validity::Validity;
 /// (or at the termination's iteration budget, if that comes first).
 #[derive(Debug, Clone, Copy)]
 pub struct RrtStar {
+    /// Share of iterations that sample the goal.
     pub goal_bias: f64,
+    /// Iterations over which the best cost must fall by `convergence_ratio` to go on.
     pub convergence_window: u64,
+    /// The least relative fall of the best cost over the window that goes on.
     pub convergence_ratio: f64,
 }
 

@@ -49,6 +49,7 @@ impl Termination {
         }
     }
 
+    /// Also stop after `n` iterations (deterministic).
     pub fn iterations(self, n: u64) -> Termination {
         Termination {
             max_iterations: Some(n),
@@ -64,14 +65,17 @@ impl Termination {
         }
     }
 
+    /// Whether anytime planners stop at their first solution.
     pub fn stops_at_first_solution(&self) -> bool {
         self.first_solution
     }
 
+    /// The iteration budget, if any.
     pub fn max_iterations(&self) -> Option<u64> {
         self.max_iterations
     }
 
+    /// The deadline, if any.
     pub fn deadline(&self) -> Option<Instant> {
         self.deadline
     }

@@ -36,6 +36,7 @@ pub struct TwoStage {
 }
 
 impl TwoStage {
+    /// The planner for deformations in `ranges` (its witness lattice spans them).
     pub fn new(ranges: Deformations) -> TwoStage {
         let at =
             |r: Interval, i: usize| r.min + r.width() * i as f64 / (WITNESS_LATTICE - 1) as f64;

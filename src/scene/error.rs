@@ -2,120 +2,182 @@ use std::path::PathBuf;
 
 use thiserror::Error;
 
-/// What is wrong with one value of a scene file.
+/// What is wrong with one value of a scene file (or of a command-line flag).
 #[derive(Debug, Clone, PartialEq, Error)]
-pub enum Problem {
+pub enum BadValue {
+    /// A number that must be finite is not (the value).
     #[error("must be a finite number, not {0}")]
     NonFinite(f64),
+    /// A size that must be positive is not (the value).
     #[error("must be greater than 0, not {0}")]
     NotPositive(f64),
+    /// A size that must not be negative is (the value).
     #[error("must be at least 0, not {0}")]
     Negative(f64),
+    /// A number below its least accepted value.
     #[error("must be at least {min}, not {value}")]
-    TooSmall { value: f64, min: f64 },
+    TooSmall {
+        /// The value.
+        value: f64,
+        /// The least accepted.
+        min: f64,
+    },
+    /// A coordinate or size beyond the accepted magnitude.
     #[error(
         "{value} is beyond the accepted magnitude {limit:e}: rescale the scene so its coordinates and sizes stay within it"
     )]
-    OutOfScale { value: f64, limit: f64 },
+    OutOfScale {
+        /// The value.
+        value: f64,
+        /// The largest accepted magnitude.
+        limit: f64,
+    },
+    /// An array of the wrong length.
     #[error("must have exactly {expected} numbers, not {found}")]
-    Length { expected: usize, found: usize },
+    Length {
+        /// How many it must have.
+        expected: usize,
+        /// How many it has.
+        found: usize,
+    },
+    /// A count outside its accepted range.
     #[error("must be from {min} to {max}, not {value}")]
-    CountOutOfRange { value: i64, min: i64, max: i64 },
+    CountOutOfRange {
+        /// The count.
+        value: i64,
+        /// The least accepted.
+        min: i64,
+        /// The most accepted.
+        max: i64,
+    },
+    /// A range whose minimum exceeds its maximum.
     #[error("a range [min, max] needs min <= max, not [{0}, {1}]")]
     InvertedRange(f64, f64),
+    /// Workspace bounds with no area (min x, min y, max x, max y).
     #[error(
         "the bounds [[{0}, {1}], [{2}, {3}]] enclose no area: the max corner must exceed the min corner in x and y"
     )]
     EmptyBounds(f64, f64, f64, f64),
-    #[error("a polygon needs at least 3 vertices, not {0}")]
-    TooFewVertices(usize),
-    #[error(
-        "the polygon intersects itself: edge {0} (from vertex {0}) meets edge {1}; give the vertices in order around a simple polygon"
-    )]
-    SelfIntersecting(usize, usize),
-    #[error("the polygon has no area (its vertices are collinear or repeated)")]
-    Degenerate,
+    /// A polygon that is not a usable obstacle.
+    #[error(transparent)]
+    Polygon(#[from] crate::validity::PolygonFault),
+    /// An obstacle table with no shape key, or several (how many).
     #[error("an obstacle needs exactly one of `circle`, `rectangle` or `polygon`, not {0}")]
     ShapeCount(usize),
+    /// A value outside the range it must lie in.
     #[error("{value} is outside the scene's {range} range [{min}, {max}]")]
     OutsideRange {
+        /// The value.
         value: f64,
+        /// Which range.
         range: &'static str,
+        /// Its minimum.
         min: f64,
+        /// Its maximum.
         max: f64,
     },
+    /// The object's model cannot be built, or cannot take the deformation ranges.
     #[error("{0}")]
     Shape(#[from] crate::model::ShapeError),
+    /// `require_stable` on a model without a stability test.
     #[error(
         "needs model = \"elastica\": only the exact rod has a stability test (the beams are minimisers of their own energy)"
     )]
     StabilityNeedsElastica,
+    /// An `object.held` that is not a known name.
     #[error(
         "unknown value \"{0}\": use \"one\" (clamped at one end, the other free) or \"both\" (two grippers)"
     )]
     UnknownHeld(String),
+    /// `held = "both"` with a model other than the inextensible elastica.
     #[error(
         "held = \"both\" needs model = \"elastica\" (inextensible): the object held by two grippers is the exact held rod"
     )]
     HeldNeedsElastica,
+    /// An `object.branch` that is not a known name.
     #[error(
         "unknown value \"{0}\": use \"upper\" (the bulge to the first gripper's left, followed continuously), \"lower\" (to its right) or \"least-energy\" (the lower-energy bulge, which switches sides at phi = 0)"
     )]
     UnknownBranch(String),
+    /// Ranges the chosen held branch's seed cannot follow (why).
     #[error(
         "is outside what branch = \"upper\" (the default) or \"lower\" can follow: their held shape is seeded by the analytic held beam, a graph over the span with a finite end slope, which needs span > 0 and |phi| < pi/2 ({0}); narrow the range, or set branch = \"least-energy\""
     )]
     BranchDomain(String),
+    /// `held = "both"` with a robot.
     #[error(
         "held = \"both\" cannot be combined with a [robot] table: a robot is held at its base only"
     )]
     HeldRobot,
+    /// A key that applies only to an object held at both ends.
     #[error(
         "applies only to an object held at both ends: add held = \"both\" (and model = \"elastica\") or remove it"
     )]
     NeedsHeldBoth,
+    /// `held = "both"` without a span range.
     #[error(
         "is required when held = \"both\": give span = [min, max], the far gripper's range along the first gripper's axis"
     )]
     SpanRequired,
+    /// `require_stable = false` for an object held at both ends.
     #[error(
         "cannot be false when held = \"both\": an object held at both ends is always required to be stable (remove the key)"
     )]
     HeldIsStable,
+    /// Seeds that would pass the largest seed.
     #[error(
         "the seeds {seed} and on for {runs} runs pass the largest seed (18446744073709551615); use a smaller --seed or fewer --runs"
     )]
-    SeedOverflow { seed: u64, runs: u64 },
+    SeedOverflow {
+        /// The first seed.
+        seed: u64,
+        /// How many runs.
+        runs: u64,
+    },
+    /// `contact = true` on a polygon.
     #[error(
         "is modelled for circles (round pegs) and rectangles (blocks) only: put contact = true on one of those (or remove it)"
     )]
     ContactNeedsCircle,
+    /// `contact = true` on a rectangle with an object of radius 0.
     #[error(
         "on a rectangle needs object.radius > 0: the object then keeps its radius from the block, whose outline has round corners where the object's tangent is defined"
     )]
     ContactNeedsRadius,
+    /// `contact = true` with a model other than the cubic (its name).
     #[error(
         "needs object.model = \"cubic\", not \"{0}\": an object rests on pegs as the cubic (the exact small-deflection optimum), which a support with zero reaction leaves unchanged, so contact is made and released continuously"
     )]
     ContactNeedsCubic(&'static str),
+    /// `contact = true` with a robot or an object held at both ends (which).
     #[error("cannot be combined with {0}: only a free object (held at one end) rests on pegs")]
     ContactWith(&'static str),
+    /// A motion check that certifies, for a model that bounds no motion.
+    #[error("cannot be \"{mode}\": {why}: use motion_check = \"discrete\"")]
+    Uncertifiable {
+        /// The mode asked for.
+        mode: &'static str,
+        /// Why the model bounds no motion.
+        why: &'static str,
+    },
+    /// An `object.model` that is not a known name.
     #[error("{0}")]
     UnknownModel(#[from] crate::model::UnknownModel),
+    /// A planner or motion check that is not a known name.
     #[error("{0}")]
-    UnknownName(#[from] crate::settings::UnknownName),
+    UnknownName(#[from] crate::planning::UnknownName),
 }
 
-impl Problem {
+impl BadValue {
     /// `value` itself when it is finite and greater than 0.
     ///
     /// # Errors
-    /// [`Problem::NonFinite`] or [`Problem::NotPositive`].
-    pub fn positive(value: f64) -> Result<f64, Problem> {
+    /// [`BadValue::NonFinite`] or [`BadValue::NotPositive`].
+    pub fn positive(value: f64) -> Result<f64, BadValue> {
         if !value.is_finite() {
-            Err(Problem::NonFinite(value))
+            Err(BadValue::NonFinite(value))
         } else if value <= 0.0 {
-            Err(Problem::NotPositive(value))
+            Err(BadValue::NotPositive(value))
         } else {
             Ok(value)
         }
@@ -125,22 +187,36 @@ impl Problem {
 /// A scene file that cannot be used, with where and why.
 #[derive(Debug, Error)]
 pub enum SceneError {
+    /// The file cannot be read.
     #[error("cannot read the scene file {path}: {source}")]
     Read {
+        /// The file.
         path: PathBuf,
+        /// Why.
         #[source]
         source: std::io::Error,
     },
     /// The TOML itself, a missing key, an unknown key or a wrong type (toml's message
     /// names the line, column and key).
     #[error("{path}: {message}")]
-    Syntax { path: PathBuf, message: String },
+    Syntax {
+        /// The file.
+        path: PathBuf,
+        /// toml's message.
+        message: String,
+    },
+    /// A value that cannot be used.
     #[error("{path}:{line}:{column}: `{key}` {problem}")]
     Invalid {
+        /// The file.
         path: PathBuf,
+        /// Where the value is (from 1).
         line: usize,
+        /// Where on its line (from 1).
         column: usize,
+        /// The key, e.g. `object.length` or `obstacles[2].circle.radius`.
         key: String,
-        problem: Box<Problem>,
+        /// What is wrong with it.
+        problem: Box<BadValue>,
     },
 }

@@ -1,5 +1,5 @@
 //! The scene file's TOML form (`docs/SCENES.md`) and its validation into a
-//! [`Scene`](super::Scene). Values that are checked keep their spans, so that every
+//! [`Scene`]. Values that are checked keep their spans, so that every
 //! problem is reported with its line and column. Arrays have exactly their documented
 //! length, angles are normalised, and every size and coordinate is bounded (see
 //! [`limits`]) so that no derived quantity can overflow or lose the precision the
@@ -11,14 +11,16 @@ use std::path::Path;
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::error::{Problem, SceneError};
-use super::index::ObstacleIndex;
-use super::obstacle::{Obstacle, ObstacleKind, check_simple_polygon};
-use super::{Held, ObjectSpec, PlannerSettings, RobotSpec, Scene};
+use super::error::{BadValue, SceneError};
+use super::{PlannerSettings, Scene};
 use crate::geometry::{Point, wrap_angle};
-use crate::model::{ModelKind, ShapeModel};
-use crate::settings::MotionCheck;
-use crate::space::{Config, Interval, Workspace};
+use crate::model::{
+    ContactObstacle, ContactShape, Held, ModelKind, ObjectDescription, ObjectModel, RobotSpec,
+    ShapeError, ShapeModel, motion_bounds,
+};
+use crate::planning::MotionCheck;
+use crate::space::{Config, ConfigSpace, Deformations, Interval, Workspace};
+use crate::validity::{Obstacle, ObstacleKind, Problem, check_simple_polygon};
 
 /// The accepted ranges of a scene's numbers.
 pub mod limits {
@@ -130,7 +132,7 @@ struct Source<'a> {
 }
 
 impl Source<'_> {
-    fn error(&self, span: Range<usize>, key: impl Into<String>, problem: Problem) -> SceneError {
+    fn error(&self, span: Range<usize>, key: impl Into<String>, problem: BadValue) -> SceneError {
         let before = &self.text[..span.start.min(self.text.len())];
         let line = before.matches('\n').count() + 1;
         let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
@@ -147,13 +149,13 @@ impl Source<'_> {
     fn bounded(&self, span: &Range<usize>, key: &str, values: &[f64]) -> Result<(), SceneError> {
         for &v in values {
             if !v.is_finite() {
-                return Err(self.error(span.clone(), key, Problem::NonFinite(v)));
+                return Err(self.error(span.clone(), key, BadValue::NonFinite(v)));
             }
             if v.abs() > limits::COORDINATE {
                 return Err(self.error(
                     span.clone(),
                     key,
-                    Problem::OutOfScale {
+                    BadValue::OutOfScale {
                         value: v,
                         limit: limits::COORDINATE,
                     },
@@ -170,7 +172,7 @@ impl Source<'_> {
             self.error(
                 value.span(),
                 key,
-                Problem::Length {
+                BadValue::Length {
                     expected: N,
                     found: v.len(),
                 },
@@ -182,7 +184,7 @@ impl Source<'_> {
 
     fn positive(&self, value: &Spanned<f64>, key: &str) -> Result<f64, SceneError> {
         let v =
-            Problem::positive(*value.get_ref()).map_err(|p| self.error(value.span(), key, p))?;
+            BadValue::positive(*value.get_ref()).map_err(|p| self.error(value.span(), key, p))?;
         self.bounded(&value.span(), key, &[v])?;
         Ok(v)
     }
@@ -190,7 +192,7 @@ impl Source<'_> {
     fn interval(&self, value: &Numbers, key: &str) -> Result<Interval, SceneError> {
         let [min, max] = self.numbers(value, key)?;
         if min > max {
-            return Err(self.error(value.span(), key, Problem::InvertedRange(min, max)));
+            return Err(self.error(value.span(), key, BadValue::InvertedRange(min, max)));
         }
         Ok(Interval { min, max })
     }
@@ -209,7 +211,8 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
     let src = Source { path, text };
 
     let workspace = workspace(&src, &file.workspace)?;
-    let object = object(&src, &file.object, file.robot.as_ref(), &workspace)?;
+    let (mut object, deformations, model) =
+        object(&src, &file.object, file.robot.as_ref(), &workspace)?;
 
     let obstacles = file
         .obstacles
@@ -217,37 +220,53 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
         .enumerate()
         .map(|(i, o)| obstacle(&src, i, o, &object))
         .collect::<Result<Vec<_>, _>>()?;
+    object.contacts = obstacles.iter().filter_map(contact_obstacle).collect();
+    // An object that may rest on pegs has a model of its own.
+    let model = match object.contacts.first() {
+        None => model,
+        Some(first) => {
+            let at = file.obstacles[first.obstacle].span();
+            ObjectModel::new(&object)
+                .map_err(|e| src.error(at, format!("obstacles[{}]", first.obstacle), e.into()))?
+        }
+    };
+    let space = ConfigSpace::with_deformations(workspace, deformations, object.length);
+    let space = if object.held == Held::Both {
+        space.held_at_both_ends()
+    } else {
+        space
+    };
 
-    let start = config(&src, &file.query.start, "query.start", &object)?;
-    let goal = config(&src, &file.query.goal, "query.goal", &object)?;
+    let start = config(&src, &file.query.start, "query.start", &space)?;
+    let goal = config(&src, &file.query.goal, "query.goal", &space)?;
 
-    let contacts = obstacles.iter().any(|o| o.contact);
-    let planner = planner(&src, file.planner.as_ref(), &object, contacts)?;
-
-    // Distances come from coordinates of at most this magnitude; a few dozen roundings
-    // of it bound their error.
-    let magnitude = obstacles
-        .iter()
-        .flat_map(|o| o.outline(4))
-        .chain([workspace.min, workspace.max])
-        .map(|p| p.coords.amax())
-        .fold(object.length, f64::max);
+    let planner = planner(&src, file.planner.as_ref(), &object, &model, &start)?;
+    let problem = Problem::new(workspace, obstacles, &object, planner.resolution);
     Ok(Scene {
         path: path.to_path_buf(),
         name: file.name,
         description: file.description,
-        workspace,
         object,
-        // The polyline's segments, and the clearance they need.
-        index: ObstacleIndex::new(
-            &obstacles,
-            object.length / object.samples as f64 + 2.0 * object.radius,
-        ),
-        precision: 64.0 * f64::EPSILON * magnitude,
-        obstacles,
+        model,
+        space,
+        problem,
         start,
         goal,
         planner,
+    })
+}
+
+/// The contact description of an obstacle marked `contact = true` (loading allows only
+/// circles and rectangles: four corners counter-clockwise).
+fn contact_obstacle(o: &Obstacle) -> Option<ContactObstacle> {
+    o.contact.then(|| ContactObstacle {
+        obstacle: o.index,
+        shape: match o.kind {
+            ObstacleKind::Circle { center, radius } => ContactShape::Round { center, radius },
+            _ => ContactShape::Block {
+                corners: o.outline(0),
+            },
+        },
     })
 }
 
@@ -258,7 +277,7 @@ fn workspace(src: &Source, w: &WorkspaceFile) -> Result<Workspace, SceneError> {
         return Err(src.error(
             w.bounds.span(),
             key,
-            Problem::Length {
+            BadValue::Length {
                 expected: 2,
                 found: corners.len(),
             },
@@ -267,7 +286,7 @@ fn workspace(src: &Source, w: &WorkspaceFile) -> Result<Workspace, SceneError> {
     let [x0, y0] = src.numbers(&corners[0], key)?;
     let [x1, y1] = src.numbers(&corners[1], key)?;
     if x1 <= x0 || y1 <= y0 {
-        return Err(src.error(w.bounds.span(), key, Problem::EmptyBounds(x0, y0, x1, y1)));
+        return Err(src.error(w.bounds.span(), key, BadValue::EmptyBounds(x0, y0, x1, y1)));
     }
     Ok(Workspace {
         min: Point::new(x0, y0),
@@ -275,19 +294,21 @@ fn workspace(src: &Source, w: &WorkspaceFile) -> Result<Workspace, SceneError> {
     })
 }
 
+/// The object's description (without contact obstacles: those come with the obstacles),
+/// its deformation ranges, and its model (checked against the ranges).
 fn object(
     src: &Source,
     o: &ObjectFile,
     robot_file: Option<&RobotFile>,
     workspace: &Workspace,
-) -> Result<ObjectSpec, SceneError> {
+) -> Result<(ObjectDescription, Deformations, ObjectModel), SceneError> {
     let length = src.positive(&o.length, "object.length")?;
     let shortest = limits::LENGTH_TO_EXTENT * workspace.extent();
     if length < shortest {
         return Err(src.error(
             o.length.span(),
             "object.length",
-            Problem::TooSmall {
+            BadValue::TooSmall {
                 value: length,
                 min: shortest,
             },
@@ -299,7 +320,7 @@ fn object(
             let v = *r.get_ref();
             src.bounded(&r.span(), "object.radius", &[v])?;
             if v < 0.0 {
-                return Err(src.error(r.span(), "object.radius", Problem::Negative(v)));
+                return Err(src.error(r.span(), "object.radius", BadValue::Negative(v)));
             }
             v
         }
@@ -314,14 +335,14 @@ fn object(
             })?,
     };
     let samples = match &o.samples {
-        None => ObjectSpec::DEFAULT_SAMPLES,
+        None => ObjectDescription::DEFAULT_SAMPLES,
         Some(s) => {
             let v = *s.get_ref();
             if !(2..=limits::SAMPLES).contains(&v) {
                 return Err(src.error(
                     s.span(),
                     "object.samples",
-                    Problem::CountOutOfRange {
+                    BadValue::CountOutOfRange {
                         value: v,
                         min: 2,
                         max: limits::SAMPLES,
@@ -338,7 +359,7 @@ fn object(
         (Some(s), Held::Both) => {
             let span = src.interval(s, "object.span")?;
             if let Some(&end) = [span.min, span.max].iter().find(|v| v.abs() >= length) {
-                let problem = Problem::OutsideRange {
+                let problem = BadValue::OutsideRange {
                     value: end,
                     range: "span (the far gripper within the object's length)",
                     min: -length,
@@ -349,11 +370,11 @@ fn object(
             span
         }
         (Some(s), Held::One) => {
-            return Err(src.error(s.span(), "object.span", Problem::NeedsHeldBoth));
+            return Err(src.error(s.span(), "object.span", BadValue::NeedsHeldBoth));
         }
         (None, Held::Both) => {
             let key = o.held.as_ref().map_or(0..0, |h| h.span());
-            return Err(src.error(key, "object.span", Problem::SpanRequired));
+            return Err(src.error(key, "object.span", BadValue::SpanRequired));
         }
         (None, Held::One) => Interval { min: 0.0, max: 0.0 },
     };
@@ -362,41 +383,42 @@ fn object(
             return Err(src.error(
                 f.span(),
                 "object.forbid_self_contact",
-                Problem::NeedsHeldBoth,
+                BadValue::NeedsHeldBoth,
             ));
         }
         Some(f) => *f.get_ref(),
         None => false,
     };
-    let spec = ObjectSpec {
+    let require_stable = match &o.require_stable {
+        Some(r) if *r.get_ref() && model != ModelKind::Elastica => {
+            return Err(src.error(
+                r.span(),
+                "object.require_stable",
+                BadValue::StabilityNeedsElastica,
+            ));
+        }
+        Some(r) if !*r.get_ref() && held == Held::Both => {
+            return Err(src.error(r.span(), "object.require_stable", BadValue::HeldIsStable));
+        }
+        Some(r) => *r.get_ref(),
+        // An object held at both ends is always required to be stable.
+        None => held == Held::Both,
+    };
+    let branch = branch(src, o, held)?;
+    let description = ObjectDescription {
         length,
         radius,
         model,
         extensible: o.extensible,
         samples,
-        delta,
-        phi,
-        robot: robot_file.map(|r| robot(src, r)).transpose()?,
-        require_stable: match &o.require_stable {
-            Some(r) if *r.get_ref() && model != ModelKind::Elastica => {
-                return Err(src.error(
-                    r.span(),
-                    "object.require_stable",
-                    Problem::StabilityNeedsElastica,
-                ));
-            }
-            Some(r) if !*r.get_ref() && held == Held::Both => {
-                return Err(src.error(r.span(), "object.require_stable", Problem::HeldIsStable));
-            }
-            Some(r) => *r.get_ref(),
-            None => false,
-        },
         held,
-        span,
+        require_stable,
         forbid_self_contact,
-        branch: branch(src, o, held)?,
+        branch,
+        robot: robot_file.map(|r| robot(src, r)).transpose()?,
+        contacts: Vec::new(),
     };
-    if spec.held == Held::Both && spec.branch != elastica::HeldBranch::LeastEnergy {
+    if held == Held::Both && branch != crate::model::HeldBranch::LeastEnergy {
         // The chosen branch is seeded by the analytic held beam, a graph over the span.
         let half_turn = std::f64::consts::FRAC_PI_2;
         let span_key = o.span.as_ref().map_or(0..0, |s| s.span());
@@ -413,37 +435,41 @@ fn object(
                 })
         };
         if let Some((key, at, why)) = outside {
-            return Err(src.error(at, key, Problem::BranchDomain(why)));
+            return Err(src.error(at, key, BadValue::BranchDomain(why)));
         }
     }
-    let built = spec.model().map_err(|e| {
+    let built = ObjectModel::new(&description).map_err(|e| {
         let (key, span) = match (&e, &o.model) {
-            (crate::model::ShapeError::ExtensibleElastica, Some(m)) => ("object.model", m.span()),
+            (ShapeError::ExtensibleElastica, Some(m)) => ("object.model", m.span()),
             _ => ("object.length", o.length.span()),
         };
         src.error(span, key, e.into())
     })?;
     built.check_ranges(delta, phi).map_err(|e| {
         let (key, span) = match e {
-            crate::model::ShapeError::SlopeOutOfRange { .. } => ("object.phi", o.phi.span()),
+            ShapeError::SlopeOutOfRange { .. } => ("object.phi", o.phi.span()),
             _ => ("object.delta", o.delta.span()),
         };
         src.error(span, key, e.into())
     })?;
-    Ok(spec)
+    Ok((description, Deformations { span, delta, phi }, built))
 }
 
 /// `object.branch` (held at both ends only): "upper" (default), "lower" or
 /// "least-energy".
-fn branch(src: &Source, o: &ObjectFile, held: Held) -> Result<elastica::HeldBranch, SceneError> {
+fn branch(
+    src: &Source,
+    o: &ObjectFile,
+    held: Held,
+) -> Result<crate::model::HeldBranch, SceneError> {
     let Some(b) = &o.branch else {
-        return Ok(elastica::HeldBranch::Upper);
+        return Ok(crate::model::HeldBranch::Upper);
     };
     if held != Held::Both {
-        return Err(src.error(b.span(), "object.branch", Problem::NeedsHeldBoth));
+        return Err(src.error(b.span(), "object.branch", BadValue::NeedsHeldBoth));
     }
-    super::branch_named(b.get_ref()).ok_or_else(|| {
-        let problem = Problem::UnknownBranch(b.get_ref().clone());
+    crate::model::branch_named(b.get_ref()).ok_or_else(|| {
+        let problem = BadValue::UnknownBranch(b.get_ref().clone());
         src.error(b.span(), "object.branch", problem)
     })
 }
@@ -457,15 +483,15 @@ fn held(src: &Source, o: &ObjectFile, model: ModelKind, robot: bool) -> Result<H
         "one" => Held::One,
         "both" => Held::Both,
         other => {
-            let problem = Problem::UnknownHeld(other.to_string());
+            let problem = BadValue::UnknownHeld(other.to_string());
             return Err(src.error(h.span(), "object.held", problem));
         }
     };
     if held == Held::Both {
         let problem = if model != ModelKind::Elastica || o.extensible {
-            Some(Problem::HeldNeedsElastica)
+            Some(BadValue::HeldNeedsElastica)
         } else if robot {
-            Some(Problem::HeldRobot)
+            Some(BadValue::HeldRobot)
         } else {
             None
         };
@@ -482,7 +508,7 @@ fn robot(src: &Source, r: &RobotFile) -> Result<RobotSpec, SceneError> {
         return Err(src.error(
             r.modules.span(),
             "robot.modules",
-            Problem::CountOutOfRange {
+            BadValue::CountOutOfRange {
                 value: modules,
                 min: 1,
                 max: limits::MODULES,
@@ -497,7 +523,7 @@ fn robot(src: &Source, r: &RobotFile) -> Result<RobotSpec, SceneError> {
                 return Err(src.error(
                     b.span(),
                     "robot.joint_limit",
-                    Problem::OutsideRange {
+                    BadValue::OutsideRange {
                         value: v,
                         range: "joint angle (radians)",
                         min: 0.0,
@@ -518,7 +544,7 @@ fn obstacle(
     src: &Source,
     index: usize,
     o: &Spanned<ObstacleFile>,
-    object: &ObjectSpec,
+    object: &ObjectDescription,
 ) -> Result<Obstacle, SceneError> {
     let key = |k: &str| format!("obstacles[{index}].{k}");
     let f = o.get_ref();
@@ -534,7 +560,7 @@ fn obstacle(
         return Err(src.error(
             o.span(),
             format!("obstacles[{index}]"),
-            Problem::ShapeCount(count),
+            BadValue::ShapeCount(count),
         ));
     }
     let kind = if let Some(c) = &f.circle {
@@ -546,14 +572,18 @@ fn obstacle(
         let he_key = key("rectangle.half_extents");
         let [hx, hy] = src.numbers(&r.half_extents, &he_key)?;
         if let Some(&bad) = [hx, hy].iter().find(|&&h| h <= 0.0) {
-            return Err(src.error(r.half_extents.span(), he_key, Problem::NotPositive(bad)));
+            return Err(src.error(r.half_extents.span(), he_key, BadValue::NotPositive(bad)));
         }
         let angle = match &r.angle {
             None => 0.0,
             Some(a) => {
                 let v = *a.get_ref();
                 if !v.is_finite() {
-                    return Err(src.error(a.span(), key("rectangle.angle"), Problem::NonFinite(v)));
+                    return Err(src.error(
+                        a.span(),
+                        key("rectangle.angle"),
+                        BadValue::NonFinite(v),
+                    ));
                 }
                 wrap_angle(v)
             }
@@ -571,21 +601,21 @@ fn obstacle(
             .map(|v| src.point(v, &key("polygon")))
             .collect::<Result<Vec<Point>, _>>()?;
         check_simple_polygon(&vertices)
-            .map_err(|problem| src.error(p.span(), key("polygon"), problem))?;
+            .map_err(|fault| src.error(p.span(), key("polygon"), fault.into()))?;
         ObstacleKind::Polygon { vertices }
     };
     let contact = match &f.contact {
         Some(c) if *c.get_ref() => {
             let problem = if f.polygon.is_some() {
-                Some(Problem::ContactNeedsCircle)
+                Some(BadValue::ContactNeedsCircle)
             } else if f.rectangle.is_some() && object.radius <= 0.0 {
-                Some(Problem::ContactNeedsRadius)
+                Some(BadValue::ContactNeedsRadius)
             } else if object.model != ModelKind::Cubic {
-                Some(Problem::ContactNeedsCubic(object.model.name()))
+                Some(BadValue::ContactNeedsCubic(object.model.name()))
             } else if object.robot.is_some() {
-                Some(Problem::ContactWith("a [robot] table"))
+                Some(BadValue::ContactWith("a [robot] table"))
             } else if object.held == Held::Both {
-                Some(Problem::ContactWith("held = \"both\""))
+                Some(BadValue::ContactWith("held = \"both\""))
             } else {
                 None
             };
@@ -608,34 +638,35 @@ fn config(
     src: &Source,
     value: &Numbers,
     key: &str,
-    object: &ObjectSpec,
+    space: &ConfigSpace,
 ) -> Result<Config, SceneError> {
     let v = value.get_ref();
-    let expected = object.config_len();
+    let expected = space.config_len();
     let Some(q) = Config::from_numbers(v).filter(|_| v.len() == expected) else {
         let found = v.len();
-        return Err(src.error(value.span(), key, Problem::Length { expected, found }));
+        return Err(src.error(value.span(), key, BadValue::Length { expected, found }));
     };
     // theta0 is any finite angle; the rest are coordinates.
     let coordinates: Vec<f64> = [&v[..2], &v[3..]].concat();
     src.bounded(&value.span(), key, &coordinates)?;
     if !v[2].is_finite() {
-        return Err(src.error(value.span(), key, Problem::NonFinite(v[2])));
+        return Err(src.error(value.span(), key, BadValue::NonFinite(v[2])));
     }
     let q = Config {
         theta: wrap_angle(q.theta),
         ..q
     };
+    let ranges = space.deformation_ranges();
     for (v, range, interval) in [
-        (q.span, "object.span", object.span),
-        (q.delta, "object.delta", object.delta),
-        (q.phi, "object.phi", object.phi),
+        (q.span, "object.span", ranges.span),
+        (q.delta, "object.delta", ranges.delta),
+        (q.phi, "object.phi", ranges.phi),
     ] {
         if !interval.contains(v) {
             return Err(src.error(
                 value.span(),
                 key,
-                Problem::OutsideRange {
+                BadValue::OutsideRange {
                     value: v,
                     range,
                     min: interval.min,
@@ -650,19 +681,29 @@ fn config(
 fn planner(
     src: &Source,
     p: Option<&PlannerFile>,
-    object: &ObjectSpec,
-    contacts: bool,
+    object: &ObjectDescription,
+    model: &ObjectModel,
+    start: &Config,
 ) -> Result<PlannerSettings, SceneError> {
-    let mut settings = PlannerSettings::defaults_for(object);
-    if contacts {
-        settings.motion_check = MotionCheck::Discrete;
-    }
+    // A model that bounds no motion has its motions checked at the resolution.
+    let unbounded = motion_bounds(model, start).err();
+    let mut settings = PlannerSettings {
+        algorithm: PlannerSettings::DEFAULT_ALGORITHM,
+        seed: 0,
+        time_limit: PlannerSettings::DEFAULT_TIME_LIMIT,
+        resolution: 0.01 * object.length,
+        motion_check: if unbounded.is_some() {
+            MotionCheck::Discrete
+        } else {
+            MotionCheck::default()
+        },
+    };
     let Some(p) = p else { return Ok(settings) };
     if let Some(a) = &p.algorithm {
         settings.algorithm = a
             .get_ref()
             .parse()
-            .map_err(|e: crate::settings::UnknownName| {
+            .map_err(|e: crate::planning::UnknownName| {
                 src.error(a.span(), "planner.algorithm", e.into())
             })?;
     }
@@ -670,7 +711,7 @@ fn planner(
         settings.seed = seed;
     }
     if let Some(t) = &p.time_limit {
-        settings.time_limit = Problem::positive(*t.get_ref())
+        settings.time_limit = BadValue::positive(*t.get_ref())
             .map_err(|e| src.error(t.span(), "planner.time_limit", e))?;
     }
     if let Some(r) = &p.resolution {
@@ -680,7 +721,7 @@ fn planner(
             return Err(src.error(
                 r.span(),
                 "planner.resolution",
-                Problem::OutsideRange {
+                BadValue::OutsideRange {
                     value: resolution,
                     range: "resolution (1e-6 to 1 object length)",
                     min,
@@ -694,21 +735,13 @@ fn planner(
         settings.motion_check =
             m.get_ref()
                 .parse()
-                .map_err(|e: crate::settings::UnknownName| {
+                .map_err(|e: crate::planning::UnknownName| {
                     src.error(m.span(), "planner.motion_check", e.into())
                 })?;
-        let uncertifiable = if object.robot.is_some() {
-            Some("a robot")
-        } else if contacts {
-            Some(super::RESTING)
-        } else {
-            None
-        };
-        if let Some(model) =
-            uncertifiable.filter(|_| settings.motion_check != MotionCheck::Discrete)
-        {
-            let problem = crate::model::ShapeError::Uncertifiable { model };
-            return Err(src.error(m.span(), "planner.motion_check", problem.into()));
+        if let Some(why) = unbounded.filter(|_| settings.motion_check != MotionCheck::Discrete) {
+            let mode = settings.motion_check.name();
+            let problem = BadValue::Uncertifiable { mode, why };
+            return Err(src.error(m.span(), "planner.motion_check", problem));
         }
     }
     Ok(settings)

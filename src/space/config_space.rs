@@ -12,6 +12,9 @@ pub struct ConfigSpace {
     workspace: Workspace,
     deformations: Deformations,
     length: f64,
+    /// Configurations of an object held at both ends have six numbers (the span among
+    /// them), others five.
+    held_both: bool,
 }
 
 impl ConfigSpace {
@@ -34,12 +37,34 @@ impl ConfigSpace {
             workspace,
             deformations,
             length,
+            held_both: false,
         }
     }
 
+    /// The same space for an object held at both ends: its configurations are written
+    /// with six numbers, the span among them.
+    pub fn held_at_both_ends(self) -> ConfigSpace {
+        ConfigSpace {
+            held_both: true,
+            ..self
+        }
+    }
+
+    /// How many numbers a configuration has: 6 held at both ends, else 5.
+    pub fn config_len(&self) -> usize {
+        if self.held_both { 6 } else { 5 }
+    }
+
+    /// `q` as scene and path files write it: five numbers, or six with the span.
+    pub fn numbers(&self, q: &Config) -> Vec<f64> {
+        q.numbers(self.held_both)
+    }
+
+    /// The object's length (it weighs turns and bends in the metric).
     pub fn length(&self) -> f64 {
         self.length
     }
+    /// Where the clamped end is sampled.
     pub fn workspace(&self) -> &Workspace {
         &self.workspace
     }

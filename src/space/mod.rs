@@ -17,13 +17,18 @@ use crate::geometry::Point;
 /// (for an object held at one end the span follows from the shape, and `span` is 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Config {
+    /// The clamped end's x (world).
     pub x: f64,
+    /// The clamped end's y (world).
     pub y: f64,
+    /// The clamped tangent's direction, radians counter-clockwise from +x.
     pub theta: f64,
     /// The far gripper's position along the first gripper's axis (held at both ends only;
     /// 0 otherwise).
     pub span: f64,
+    /// The far end's lateral position in the local frame.
     pub delta: f64,
+    /// The far end's tangent angle in the local frame, radians.
     pub phi: f64,
 }
 
@@ -95,22 +100,29 @@ impl Config {
 /// at 0, for an object held at one end).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Deformations {
+    /// The span's range (width 0 at 0 when held at one end).
     pub span: Interval,
+    /// The delta range.
     pub delta: Interval,
+    /// The phi range.
     pub phi: Interval,
 }
 
 /// A closed range `[min, max]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Interval {
+    /// The least value.
     pub min: f64,
+    /// The greatest value.
     pub max: f64,
 }
 
 impl Interval {
+    /// Whether `v` lies in the range (ends included).
     pub fn contains(self, v: f64) -> bool {
         self.min <= v && v <= self.max
     }
+    /// `max - min`.
     pub fn width(self) -> f64 {
         self.max - self.min
     }
@@ -119,7 +131,9 @@ impl Interval {
 /// The axis-aligned box the whole object must stay inside.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Workspace {
+    /// The lower-left corner.
     pub min: Point,
+    /// The upper-right corner.
     pub max: Point,
 }
 
@@ -135,10 +149,23 @@ pub const EMBEDDING: usize = 7;
 
 /// Sampling, distance and interpolation of configurations.
 pub trait StateSpace {
+    /// A configuration drawn from the space.
     fn sample(&self, rng: &mut ChaCha8Rng) -> Config;
+    /// The distance planners measure (see the implementation).
     fn distance(&self, a: &Config, b: &Config) -> f64;
     /// The motion's configuration at `t` in `[0, 1]`: exactly `a` at 0 and `b` at 1.
     fn interpolate(&self, a: &Config, b: &Config, t: f64) -> Config;
     /// A point of R^7 whose Euclidean distances are [`StateSpace::distance`].
     fn embed(&self, q: &Config) -> [f64; EMBEDDING];
+}
+
+/// `path` with every motion cut into equal steps of at most `spacing` (configuration
+/// distance); the waypoints themselves are kept exactly.
+pub fn densify(space: &impl StateSpace, path: &[Config], spacing: f64) -> Vec<Config> {
+    let mut dense: Vec<Config> = path.first().copied().into_iter().collect();
+    for w in path.windows(2) {
+        let steps = (space.distance(&w[0], &w[1]) / spacing).ceil().max(1.0) as usize;
+        dense.extend((1..=steps).map(|i| space.interpolate(&w[0], &w[1], i as f64 / steps as f64)));
+    }
+    dense
 }

@@ -1,18 +1,18 @@
 //! Clearance of a placed polyline: the workspace bounds, then the obstacles through the
-//! scene's [`ObstacleIndex`] (broad phase), then closed-form segment distances (narrow
+//! problem's [`ObstacleIndex`] (broad phase), then closed-form segment distances (narrow
 //! phase), skipping every part of the curve too far from a candidate to matter.
 
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 
-use super::Invalidity;
-use crate::geometry::{Point, box_gap_sq};
-use crate::scene::{Leaf, ObstacleIndex, Scene};
+use super::index::{Leaf, ObstacleIndex, box_gap_sq};
+use super::{Invalidity, Problem};
+use crate::geometry::Point;
 use crate::space::Workspace;
 
 /// Segments per bounding box of the curve.
 const CHUNK: usize = 8;
 
-/// Scratch space for clearance queries against one scene (reused between queries).
+/// Scratch space for clearance queries against one problem (reused between queries).
 #[derive(Debug)]
 pub struct Collider<'s> {
     workspace: Workspace,
@@ -25,10 +25,10 @@ pub struct Collider<'s> {
 }
 
 impl<'s> Collider<'s> {
-    pub fn new(scene: &'s Scene) -> Collider<'s> {
+    pub fn new(problem: &'s Problem) -> Collider<'s> {
         Collider {
-            workspace: scene.workspace,
-            index: &scene.index,
+            workspace: problem.workspace,
+            index: &problem.index,
             chunks: Vec::new(),
             candidates: Vec::new(),
             order: Vec::new(),

@@ -2,6 +2,12 @@
 //! the workspace bounds by more than the object's radius, and is a motion between two
 //! configurations clear all along?
 //!
+//! As in OMPL, state validity and motion validation are apart: a [`StateChecker`] checks
+//! states of one [`Problem`] for one shape model, and a [`MotionValidator`] checks motions
+//! with it: [`DiscreteMotion`] at the resolution, [`CertifiedMotion`] by conservative
+//! advancement on the model's motion bounds. A [`Checker`] pairs the two for the planners,
+//! which see only [`Validity`].
+//!
 //! A state is checked on the polyline through the model's sample points, with the
 //! clearance requirement raised by the model's bound on how far the true curve strays from
 //! that polyline, so a valid state's *continuous* curve has clearance > radius. Thin
@@ -9,39 +15,105 @@
 //! checker sees the shape only through [`ShapeModel`].
 
 mod collision;
+mod index;
 mod motion;
+mod obstacle;
 mod recheck;
 
-pub use motion::{Certificate, Uncertified};
+pub use index::{EDGES_PER_LEAF, Leaf, ObstacleIndex, convex_contains};
+pub use motion::{Certificate, CertifiedMotion, DiscreteMotion, MotionValidator, Uncertified};
+pub use obstacle::{Obstacle, ObstacleKind, PolygonFault, check_simple_polygon};
 pub use recheck::{PathFault, recheck_path};
 
 use collision::Collider;
 
 use crate::geometry::Point;
-use crate::model::ShapeError;
-use crate::model::{ObjectModel, Sampled, ShapeModel};
-use crate::scene::Scene;
-use crate::settings::MotionCheck;
-use crate::space::{Config, ConfigSpace};
+use crate::model::{ObjectDescription, Sampled, ShapeError, ShapeModel};
+use crate::space::{Config, Workspace};
+
+/// What validity needs to know of a planning problem, and nothing else: where the object
+/// may be, what it must keep clear of and by how much, and how finely motions are checked.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    /// The box the whole object stays inside.
+    pub workspace: Workspace,
+    /// The obstacles, in the scene file's order (contact pegs among them: those are the
+    /// shape model's, not checked for collision).
+    pub obstacles: Vec<Obstacle>,
+    /// The object's half-thickness: clearance must exceed it.
+    pub radius: f64,
+    /// How much rounding can shift a computed distance at this problem's coordinates: the
+    /// clearance every check requires is raised by it, so precision loss fails safe.
+    pub precision: f64,
+    /// Largest motion of any point of the curve between two checked shapes.
+    pub resolution: f64,
+    /// The obstacles indexed for collision queries.
+    index: ObstacleIndex,
+}
+
+impl Problem {
+    /// The problem of `object` among `obstacles` in `workspace`, with motions checked at
+    /// `resolution`; the obstacles are indexed for segments of the object's sample spacing.
+    pub fn new(
+        workspace: Workspace,
+        obstacles: Vec<Obstacle>,
+        object: &ObjectDescription,
+        resolution: f64,
+    ) -> Problem {
+        // Distances come from coordinates of at most this magnitude; a few dozen roundings
+        // of it bound their error.
+        let magnitude = obstacles
+            .iter()
+            .flat_map(|o| o.outline(4))
+            .chain([workspace.min, workspace.max])
+            .map(|p| p.coords.amax())
+            .fold(object.length, f64::max);
+        Problem {
+            workspace,
+            // The polyline's segments, and the clearance they need.
+            index: ObstacleIndex::new(
+                &obstacles,
+                object.length / object.samples as f64 + 2.0 * object.radius,
+            ),
+            obstacles,
+            radius: object.radius,
+            precision: 64.0 * f64::EPSILON * magnitude,
+            resolution,
+        }
+    }
+
+    /// The obstacles as the collision checks query them.
+    pub fn index(&self) -> &ObstacleIndex {
+        &self.index
+    }
+}
 
 /// Why a configuration is invalid.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Invalidity {
+    /// The configuration has no shape.
     #[error("no shape: {0}")]
     Shape(#[from] ShapeError),
+    /// Some point comes too close to a side of the workspace.
     #[error(
         "the object leaves the workspace on its {side} side (clearance {clearance:.6} needs > {required:.6})"
     )]
     OutOfBounds {
+        /// `left`, `bottom`, `right` or `top`.
         side: &'static str,
+        /// The curve's clearance to that side.
         clearance: f64,
+        /// The clearance it needs (radius, chord gap and rounding).
         required: f64,
     },
+    /// Some point comes too close to an obstacle.
     #[error("the object hits obstacle {obstacle} (clearance {clearance:.6} needs > {required:.6})")]
     Collision {
         /// Index in the scene's `[[obstacles]]` list.
         obstacle: usize,
+        /// The curve's clearance to it.
         clearance: f64,
+        /// The clearance it needs.
         required: f64,
     },
 }
@@ -51,118 +123,84 @@ pub enum Invalidity {
 pub struct CheckCounts {
     /// Every shape checked, motion checks included.
     pub states: u64,
+    /// Motions checked or certified.
     pub motions: u64,
 }
 
 /// State and motion validity ("the local planner"), as the planners see it.
 pub trait Validity {
+    /// `Ok(())` when the state is valid; else why not.
+    ///
+    /// # Errors
+    /// Why the state is invalid.
     fn check_state(&mut self, q: &Config) -> Result<(), Invalidity>;
     /// Whether the state is valid: [`Validity::check_state`] without finding out why not
     /// (cheaper for invalid states).
     fn is_valid(&mut self, q: &Config) -> bool;
-    /// Whether the motion from a valid `a` to `b` is valid, by the search's motion check.
+    /// Whether the motion from a valid `a` to `b` is valid, by the motion validator's check.
     fn check_motion(&mut self, a: &Config, b: &Config) -> bool;
+    /// The work done so far.
+    fn counts(&self) -> CheckCounts;
+}
+
+/// A [`Validity`] that certifies motions: what a lazy search's path and the work after it
+/// are checked with.
+pub trait Certify: Validity {
     /// Certifies the motion from a valid `a` to `b`: the whole continuous curve keeps
     /// clearance all along.
     ///
     /// # Errors
     /// Why it could not be certified.
     fn certify(&mut self, a: &Config, b: &Config) -> Result<Certificate, Uncertified>;
-    /// Whether the motion from a valid `a` to `b` is certified valid (what a certified
-    /// search's [`Validity::check_motion`] is).
-    fn check_certified(&mut self, a: &Config, b: &Config) -> bool;
-    fn counts(&self) -> CheckCounts;
 }
 
-/// The validity checker of one scene, for one shape model.
-pub struct ValidityChecker<'s, M = ObjectModel> {
-    scene: &'s Scene,
+/// State validity of one [`Problem`] for one shape model (OMPL's state validity checker).
+pub struct StateChecker<'p, M> {
+    problem: &'p Problem,
     model: M,
-    space: ConfigSpace,
-    collider: Collider<'s>,
-    /// Largest displacement of any curve point between two checked shapes (discrete).
-    resolution: f64,
-    /// Whether [`Validity::check_motion`] certifies motions (else it checks them at the
-    /// resolution, as the lazy and discrete searches do).
-    certify_motions: bool,
-    /// Scratch: the local and placed sample points of the state being checked, and the
-    /// placed points of a motion's states.
+    collider: Collider<'p>,
+    /// Scratch: the local and placed sample points of the state being checked.
     local: Vec<Point>,
     world: Vec<Point>,
-    pool: Vec<Vec<Point>>,
-    queue: Vec<(usize, usize)>,
-    /// Past it, long motion checks give up (as invalid): the run's time limit.
-    deadline: Option<std::time::Instant>,
     /// Work done so far.
     pub counts: CheckCounts,
 }
 
-impl<'s> ValidityChecker<'s, ObjectModel> {
-    /// The checker of `scene` with its own model and motion check (the lazy search checks
-    /// motions at the resolution; [`ValidityChecker::certify`] certifies them).
-    ///
-    /// # Errors
-    /// When the scene's object cannot form shapes (a loaded scene always can).
-    pub fn new(scene: &'s Scene) -> Result<ValidityChecker<'s, ObjectModel>, ShapeError> {
-        Ok(ValidityChecker::with_model(scene, scene.model()?))
-    }
-}
-
-impl<'s, M: ShapeModel> ValidityChecker<'s, M> {
-    /// The checker of `scene` for the shape model `model`.
-    pub fn with_model(scene: &'s Scene, model: M) -> ValidityChecker<'s, M> {
+impl<'p, M: ShapeModel> StateChecker<'p, M> {
+    /// The state checker of `problem` for the shape model `model` (a reference to a model
+    /// is a model too).
+    pub fn new(problem: &'p Problem, model: M) -> StateChecker<'p, M> {
         let samples = model.samples();
-        ValidityChecker {
-            scene,
-            space: scene.space(),
-            collider: Collider::new(scene),
-            resolution: scene.planner.resolution,
-            certify_motions: scene.planner.motion_check == MotionCheck::Certified,
+        StateChecker {
+            problem,
+            collider: Collider::new(problem),
             model,
             local: Vec::with_capacity(samples),
             world: Vec::with_capacity(samples),
-            pool: Vec::new(),
-            queue: Vec::new(),
-            deadline: None,
             counts: CheckCounts::default(),
         }
     }
 
-    /// The same checker, giving up long motion checks past `deadline` (a motion given up
-    /// is reported invalid, or uncertified: never valid).
-    pub fn with_deadline(mut self, deadline: Option<std::time::Instant>) -> Self {
-        self.deadline = deadline;
-        self
-    }
-
-    /// Whether the deadline has passed, looked at once every 16 states: a clock read
-    /// (~25 ns) is small beside 16 states even of the cheapest model, and a state of a
-    /// large robot can take milliseconds (a 10 000-module fit: ~3 ms), so that 256 of them
-    /// overran a time limit by most of a second.
-    fn past_deadline(&self) -> bool {
-        self.counts.states.is_multiple_of(16)
-            && self
-                .deadline
-                .is_some_and(|d| std::time::Instant::now() >= d)
-    }
-
-    /// The same checker with motions checked as `mode` says during a search.
-    pub fn with_motion_check(mut self, mode: MotionCheck) -> Self {
-        self.certify_motions = mode == MotionCheck::Certified;
-        self
-    }
-
+    /// The shape model.
     pub fn model(&self) -> &M {
         &self.model
     }
 
+    /// The problem.
+    pub fn problem(&self) -> &'p Problem {
+        self.problem
+    }
+
     /// `Ok(())` when the state's curve keeps clearance > radius; else why not.
+    ///
+    /// # Errors
+    /// Why the state is invalid.
     pub fn check_state(&mut self, q: &Config) -> Result<(), Invalidity> {
         self.margin(q, 0.0).map(|_| ())
     }
 
-    /// Whether the state's curve keeps clearance > radius (what [`ValidityChecker::check_state`]
-    /// says, without measuring the clearance of a collision).
+    /// Whether the state's curve keeps clearance > radius (what
+    /// [`StateChecker::check_state`] says, without measuring the clearance of a collision).
     pub fn is_valid(&mut self, q: &Config) -> bool {
         let mut world = std::mem::take(&mut self.world);
         let valid = self.clear_into(q, &mut world);
@@ -170,15 +208,17 @@ impl<'s, M: ShapeModel> ValidityChecker<'s, M> {
         valid
     }
 
-    /// [`ValidityChecker::is_valid`], leaving the state's placed points in `world`.
+    /// [`StateChecker::is_valid`], leaving the state's placed points in `world`.
     fn clear_into(&mut self, q: &Config, world: &mut Vec<Point>) -> bool {
         self.place(q, world)
             .is_ok_and(|sampled| self.collider.clear(world, self.required(sampled)))
     }
 
     /// The state's clearance margin: clearance of the continuous curve minus the radius,
-    /// capped at `cutoff` (farther obstacles are not looked at). `Err` when it is not
-    /// positive.
+    /// capped at `cutoff` (farther obstacles are not looked at).
+    ///
+    /// # Errors
+    /// Why the state is invalid (its margin is not positive).
     pub fn margin(&mut self, q: &Config, cutoff: f64) -> Result<f64, Invalidity> {
         let mut world = std::mem::take(&mut self.world);
         let result = self
@@ -196,34 +236,52 @@ impl<'s, M: ShapeModel> ValidityChecker<'s, M> {
 
     /// The clearance the polyline of a state sampled as `sampled` needs.
     fn required(&self, sampled: Sampled) -> f64 {
-        self.scene.object.radius + sampled.chord_gap + self.scene.precision
+        self.problem.radius + sampled.chord_gap + self.problem.precision
     }
 }
 
-impl<M: ShapeModel> Validity for ValidityChecker<'_, M> {
-    fn check_state(&mut self, q: &Config) -> Result<(), Invalidity> {
-        ValidityChecker::check_state(self, q)
+/// A [`StateChecker`] and a [`MotionValidator`]: the [`Validity`] planners search with.
+pub struct Checker<'p, M, V> {
+    /// The states' checker (and the work counts).
+    pub states: StateChecker<'p, M>,
+    /// How motions are checked.
+    pub motions: V,
+}
+
+impl<'p, M: ShapeModel, V: MotionValidator> Checker<'p, M, V> {
+    /// `states` with motions checked by `motions`.
+    pub fn new(states: StateChecker<'p, M>, motions: V) -> Checker<'p, M, V> {
+        Checker { states, motions }
     }
-    fn is_valid(&mut self, q: &Config) -> bool {
-        ValidityChecker::is_valid(self, q)
-    }
-    fn check_motion(&mut self, a: &Config, b: &Config) -> bool {
-        self.counts.motions += 1;
-        if self.certify_motions {
-            self.check_certified(a, b)
-        } else {
-            self.check_discrete(a, b)
+
+    /// The same states' checker (and counts) with motions checked by `motions`.
+    pub fn with_motions<W: MotionValidator>(self, motions: W) -> Checker<'p, M, W> {
+        Checker {
+            states: self.states,
+            motions,
         }
     }
-    fn certify(&mut self, a: &Config, b: &Config) -> Result<Certificate, Uncertified> {
-        self.counts.motions += 1;
-        ValidityChecker::certify(self, a, b)
+}
+
+impl<M: ShapeModel, V: MotionValidator> Validity for Checker<'_, M, V> {
+    fn check_state(&mut self, q: &Config) -> Result<(), Invalidity> {
+        self.states.check_state(q)
     }
-    fn check_certified(&mut self, a: &Config, b: &Config) -> bool {
-        self.counts.motions += 1;
-        ValidityChecker::check_certified(self, a, b)
+    fn is_valid(&mut self, q: &Config) -> bool {
+        self.states.is_valid(q)
+    }
+    fn check_motion(&mut self, a: &Config, b: &Config) -> bool {
+        self.states.counts.motions += 1;
+        self.motions.check(&mut self.states, a, b)
     }
     fn counts(&self) -> CheckCounts {
-        self.counts
+        self.states.counts
+    }
+}
+
+impl<M: ShapeModel> Certify for Checker<'_, M, CertifiedMotion> {
+    fn certify(&mut self, a: &Config, b: &Config) -> Result<Certificate, Uncertified> {
+        self.states.counts.motions += 1;
+        self.motions.certify(&mut self.states, a, b)
     }
 }

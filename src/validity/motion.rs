@@ -1,10 +1,12 @@
-//! Motion checks: discrete (as OMPL's, on measured displacements) and certified
+//! Motion validators: discrete (as OMPL's, on measured displacements) and certified
 //! (conservative advancement on the model's motion bounds).
 
-use super::{Invalidity, ValidityChecker};
+use std::time::Instant;
+
+use super::{Invalidity, StateChecker};
 use crate::geometry::{Point, wrap_angle};
 use crate::model::ShapeModel;
-use crate::space::{Config, StateSpace};
+use crate::space::{Config, ConfigSpace, StateSpace};
 
 /// Motions of more steps than this are checked in order, keeping only the last shape.
 const MAX_POOLED_STEPS: usize = 256;
@@ -26,16 +28,32 @@ pub struct Certificate {
 /// Why a motion could not be certified.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Uncertified {
+    /// A state along the motion is invalid.
     #[error("the state at t = {t:.6} is invalid: {why}")]
-    Invalid { t: f64, why: Invalidity },
+    Invalid {
+        /// Where along the motion, in `[0, 1]`.
+        t: f64,
+        /// Why.
+        why: Invalidity,
+    },
     /// Near a grazing contact the steps shrink; past the budget the motion is given up.
     #[error("clearance too thin to certify past t = {t:.6} within {states} states")]
-    Budget { t: f64, states: u64 },
+    Budget {
+        /// How far the certification got.
+        t: f64,
+        /// The states it checked.
+        states: u64,
+    },
+    /// The run's time limit passed.
     #[error("the time limit passed at t = {t:.6}")]
-    Deadline { t: f64 },
-    /// A robot's chain, or an elastica motion through deformations with no equilibrium.
+    Deadline {
+        /// How far the certification got.
+        t: f64,
+    },
+    /// The model has no bound for this motion (a robot, an object resting on pegs, or an
+    /// elastica change with no equilibrium along it).
     #[error(
-        "no displacement bound for this motion (a robot, or an elastica change with no equilibrium along it)"
+        "no displacement bound for this motion (a robot, an object resting on pegs, or an elastica change with no equilibrium along it)"
     )]
     Unbounded,
     /// A model whose states can lose their shape between checked ones (stability):
@@ -136,56 +154,66 @@ fn within_scalar(a: &[Point], b: &[Point], limit_sq: f64) -> bool {
         .all(|(p, q)| (p - q).norm_squared() <= limit_sq)
 }
 
-impl<M: ShapeModel> ValidityChecker<'_, M> {
-    /// An upper bound on how far any point of the continuous curve moves along the motion
-    /// `a -> b` (or along any part of a motion: `a` and `b` are then the part's ends).
-    /// A point is `p0 + R(theta) P`, with `P` its place in the local frame, so it moves at
-    /// most the clamp's `|dp|`, plus `|dtheta|` times its distance from the clamp (the
-    /// model's reach), plus the model's bound on how far `P` moves.
-    pub fn displacement_bound(&self, a: &Config, b: &Config) -> f64 {
-        let local = self.model.motion_bound(a, b);
-        let translation = (b.x - a.x).hypot(b.y - a.y);
-        let turn = wrap_angle(b.theta - a.theta).abs();
-        translation + turn * local.reach + local.travel
-    }
-
-    /// The bound certification uses for the part `[t, u]` of the motion `a -> b`: at most
-    /// [`ValidityChecker::displacement_bound`]'s, tightened with the state at `t`'s placed
-    /// points. `None` when that state has no shape. (Counts the state.)
-    pub fn part_displacement_bound(
+/// How a [`super::Checker`] checks motions (OMPL's motion validator): given a state
+/// checker and the ends of a motion (the first valid), whether the motion is valid.
+pub trait MotionValidator {
+    /// Whether the motion from a valid `a` to `b` is valid.
+    fn check<M: ShapeModel>(
         &mut self,
+        states: &mut StateChecker<'_, M>,
         a: &Config,
         b: &Config,
-        t: f64,
-        u: f64,
-    ) -> Option<f64> {
-        let q = self.space.interpolate(a, b, t);
-        let mut world = std::mem::take(&mut self.world);
-        let bound = self.place(&q, &mut world).ok().map(|sampled| {
-            let lever = Lever::of(&world, &q, a, b, sampled.chord_gap);
-            self.part_bound(&lever, &q, &self.space.interpolate(a, b, u), u - t)
-        });
-        self.world = world;
-        bound
+    ) -> bool;
+
+    /// Whether some check gave up at the deadline (answering "invalid" where an unhurried
+    /// check might not have): a result that depends on such an answer was cut short.
+    fn gave_up(&self) -> bool;
+}
+
+/// The discrete check, as OMPL's: states at most the resolution apart in the measured
+/// displacement of the curve's sample points.
+#[derive(Debug, Clone)]
+pub struct DiscreteMotion {
+    space: ConfigSpace,
+    resolution: f64,
+    /// Past it, long motion checks give up (as invalid): the run's time limit.
+    deadline: Option<Instant>,
+    /// Some check gave up at the deadline.
+    gave_up: bool,
+    /// Scratch: the placed points of a motion's states, and the bisection queue.
+    pool: Vec<Vec<Point>>,
+    queue: Vec<(usize, usize)>,
+}
+
+impl DiscreteMotion {
+    /// Motions in `space` checked at `resolution`.
+    pub fn new(space: ConfigSpace, resolution: f64) -> DiscreteMotion {
+        DiscreteMotion {
+            space,
+            resolution,
+            deadline: None,
+            gave_up: false,
+            pool: Vec::new(),
+            queue: Vec::new(),
+        }
     }
 
-    /// [`ValidityChecker::displacement_bound`] of the part `q -> to` of a motion, where
-    /// `q`'s placed points give a tighter bound for the rigid part: over the part a point
-    /// `p + R P` moves by `dp + (R(dtheta) - I) R P` plus at most the model's travel, and
-    /// `(R(dtheta) - I) R P` is `dtheta J R P` within `(dtheta^2 / 2 + |dtheta|^3 / 6)
-    /// |P|` (`J` the quarter turn). `|dp + dtheta J R P|` is convex in `P`, so over the
-    /// polyline it is largest at a sample point; the curve is within the chord gap of the
-    /// polyline. The part is `h` of the motion, whose `lever` is the largest `|dp + dtheta
-    /// J R P_k|` per unit of `h` (both are linear in `h`). The smaller of the two bounds.
-    fn part_bound(&self, lever: &Lever, q: &Config, to: &Config, h: f64) -> f64 {
-        let local = self.model.motion_bound(q, to);
-        let turn = wrap_angle(to.theta - q.theta).abs();
-        let plain = (to.x - q.x).hypot(to.y - q.y) + turn * local.reach + local.travel;
-        let vector = h * lever.per_unit
-            + turn * lever.chord_gap
-            + turn * turn * (0.5 + turn / 6.0) * local.reach
-            + local.travel;
-        plain.min(vector)
+    /// The same validator, giving up long motion checks past `deadline` (a motion given up
+    /// is reported invalid, or uncertified: never valid).
+    pub fn with_deadline(mut self, deadline: Option<Instant>) -> DiscreteMotion {
+        self.deadline = deadline;
+        self
+    }
+
+    /// Whether the deadline has passed, looked at once every 16 states: a clock read
+    /// (~25 ns) is small beside 16 states even of the cheapest model, and a state of a
+    /// large robot can take milliseconds (a 10 000-module fit: ~3 ms), so that 256 of them
+    /// overran a time limit by most of a second.
+    fn past_deadline<M>(&mut self, states: &StateChecker<'_, M>) -> bool {
+        let past = states.counts.states.is_multiple_of(16)
+            && self.deadline.is_some_and(|d| Instant::now() >= d);
+        self.gave_up |= past;
+        past
     }
 
     /// Discrete check, as OMPL's: the end first, then `n = ceil(D / resolution)` uniform
@@ -193,26 +221,37 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
     /// between the ends), then any step whose measured displacement exceeds the resolution
     /// is halved until none does. Consecutive checked shapes are then at most `resolution`
     /// apart at every sample point; a feature thinner than that can slip between them.
-    pub(super) fn check_discrete(&mut self, a: &Config, b: &Config) -> bool {
+    fn check_discrete<M: ShapeModel>(
+        &mut self,
+        states: &mut StateChecker<'_, M>,
+        a: &Config,
+        b: &Config,
+    ) -> bool {
         let mut pool = std::mem::take(&mut self.pool);
-        let valid = self.discrete_with(&mut pool, a, b);
+        let valid = self.discrete_with(states, &mut pool, a, b);
         self.pool = pool;
         valid
     }
 
-    fn discrete_with(&mut self, pool: &mut Vec<Vec<Point>>, a: &Config, b: &Config) -> bool {
+    fn discrete_with<M: ShapeModel>(
+        &mut self,
+        states: &mut StateChecker<'_, M>,
+        pool: &mut Vec<Vec<Point>>,
+        a: &Config,
+        b: &Config,
+    ) -> bool {
         if pool.len() < 2 {
             pool.resize_with(2, Vec::new);
         }
         // Slot 1 holds b's points, slot 0 a's (a is valid: only placed).
-        let Ok(sampled) = self.place(b, &mut pool[1]) else {
+        let Ok(sampled) = states.place(b, &mut pool[1]) else {
             return false;
         };
-        if !self.collider.clear(&pool[1], self.required(sampled)) {
+        if !states.collider.clear(&pool[1], states.required(sampled)) {
             return false;
         }
         // Placing `a` (a shape, counted as a state) gives the displacements to measure.
-        if self.place(a, &mut pool[0]).is_err() {
+        if states.place(a, &mut pool[0]).is_err() {
             return false;
         }
         let n = (displacement(&pool[0], &pool[1]) / self.resolution).ceil();
@@ -220,7 +259,7 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
             return true;
         }
         if n > MAX_POOLED_STEPS as f64 {
-            return self.discrete_in_order(pool, a, b, n);
+            return self.discrete_in_order(states, pool, a, b, n);
         }
         let n = n as usize;
         // slot[i] for step i: 0 and n are a and b.
@@ -238,7 +277,7 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
             head += 1;
             let mid = low + (high - low) / 2;
             let q = self.space.interpolate(a, b, mid as f64 / n as f64);
-            if !self.check_into(&q, &mut pool[next_free]) {
+            if !self.check_into(states, &q, &mut pool[next_free]) {
                 return false;
             }
             slot[mid] = next_free;
@@ -252,13 +291,23 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
         }
         (0..n).all(|i| {
             let (ta, tb) = (i as f64 / n as f64, (i + 1) as f64 / n as f64);
-            self.refine(pool, next_free, a, b, (ta, slot[i]), (tb, slot[i + 1]), 0)
+            self.refine(
+                states,
+                pool,
+                next_free,
+                a,
+                b,
+                (ta, slot[i]),
+                (tb, slot[i + 1]),
+                0,
+            )
         })
     }
 
     /// Long motions: steps in order, each compared with the one before.
-    fn discrete_in_order(
+    fn discrete_in_order<M: ShapeModel>(
         &mut self,
+        states: &mut StateChecker<'_, M>,
         pool: &mut Vec<Vec<Point>>,
         a: &Config,
         b: &Config,
@@ -274,8 +323,8 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
         for i in 1..steps {
             let t = i as f64 / n;
             let q = self.space.interpolate(a, b, t);
-            if !self.check_into(&q, &mut pool[3])
-                || !self.refine(pool, 4, a, b, (previous, 2), (t, 3), 0)
+            if !self.check_into(states, &q, &mut pool[3])
+                || !self.refine(states, pool, 4, a, b, (previous, 2), (t, 3), 0)
             {
                 return false;
             }
@@ -283,14 +332,15 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
             previous = t;
         }
         pool.swap(1, 3);
-        self.refine(pool, 4, a, b, (previous, 2), (1.0, 3), 0)
+        self.refine(states, pool, 4, a, b, (previous, 2), (1.0, 3), 0)
     }
 
     /// Checks the states between the `(t, slot)` ends until consecutive shapes are at most
     /// the resolution apart; slots from `free` on are scratch (used as a stack).
     #[allow(clippy::too_many_arguments)] // one recursive step of the refinement
-    fn refine(
+    fn refine<M: ShapeModel>(
         &mut self,
+        states: &mut StateChecker<'_, M>,
         pool: &mut Vec<Vec<Point>>,
         free: usize,
         a: &Config,
@@ -310,59 +360,137 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
         }
         let tm = 0.5 * (ta + tb);
         let q = self.space.interpolate(a, b, tm);
-        self.check_into(&q, &mut pool[free])
-            && self.refine(pool, free + 1, a, b, (ta, sa), (tm, free), depth + 1)
-            && self.refine(pool, free + 1, a, b, (tm, free), (tb, sb), depth + 1)
+        self.check_into(states, &q, &mut pool[free])
+            && self.refine(
+                states,
+                pool,
+                free + 1,
+                a,
+                b,
+                (ta, sa),
+                (tm, free),
+                depth + 1,
+            )
+            && self.refine(
+                states,
+                pool,
+                free + 1,
+                a,
+                b,
+                (tm, free),
+                (tb, sb),
+                depth + 1,
+            )
     }
 
     /// Checks `q`, leaving its placed points in `out` (false past the deadline).
-    fn check_into(&mut self, q: &Config, out: &mut Vec<Point>) -> bool {
-        !self.past_deadline() && self.clear_into(q, out)
+    fn check_into<M: ShapeModel>(
+        &mut self,
+        states: &mut StateChecker<'_, M>,
+        q: &Config,
+        out: &mut Vec<Point>,
+    ) -> bool {
+        !self.past_deadline(states) && states.clear_into(q, out)
+    }
+}
+
+impl MotionValidator for DiscreteMotion {
+    fn check<M: ShapeModel>(
+        &mut self,
+        states: &mut StateChecker<'_, M>,
+        a: &Config,
+        b: &Config,
+    ) -> bool {
+        self.check_discrete(states, a, b)
+    }
+
+    fn gave_up(&self) -> bool {
+        self.gave_up
+    }
+}
+
+/// Certification by conservative advancement on the model's motion bounds: the whole
+/// continuous motion of the whole continuous curve keeps clearance > radius.
+#[derive(Debug, Clone)]
+pub struct CertifiedMotion {
+    /// The discrete check that comes first (it rejects most invalid motions in a few
+    /// states), with the space, resolution and deadline.
+    discrete: DiscreteMotion,
+}
+
+impl CertifiedMotion {
+    /// Motions in `space` certified, with `resolution` setting the state budget and the
+    /// least margin looked for.
+    pub fn new(space: ConfigSpace, resolution: f64) -> CertifiedMotion {
+        CertifiedMotion {
+            discrete: DiscreteMotion::new(space, resolution),
+        }
+    }
+
+    /// The same validator, giving up past `deadline` (a motion given up is uncertified).
+    pub fn with_deadline(mut self, deadline: Option<Instant>) -> CertifiedMotion {
+        self.discrete.deadline = deadline;
+        self
+    }
+
+    /// The bound certification uses for the part `[t, u]` of the motion `a -> b`: at most
+    /// [`StateChecker::displacement_bound`]'s, tightened with the state at `t`'s placed
+    /// points. `None` when that state has no shape. (Counts the state.)
+    pub fn part_displacement_bound<M: ShapeModel>(
+        &self,
+        states: &mut StateChecker<'_, M>,
+        a: &Config,
+        b: &Config,
+        t: f64,
+        u: f64,
+    ) -> Option<f64> {
+        let space = &self.discrete.space;
+        let q = space.interpolate(a, b, t);
+        let mut world = std::mem::take(&mut states.world);
+        let bound = states.place(&q, &mut world).ok().map(|sampled| {
+            let lever = Lever::of(&world, &q, a, b, sampled.chord_gap);
+            states.part_bound(&lever, &q, &space.interpolate(a, b, u), u - t)
+        });
+        states.world = world;
+        bound
     }
 
     /// A state `q` of the advancement along `a -> b`, with `rest` of the motion after it:
     /// its margin (looked for no farther than `farthest`), the bound on the rest, and its
     /// lever. `Err(None)`: no finite bound.
-    fn advancement_state(
-        &mut self,
+    fn advancement_state<M: ShapeModel>(
+        &self,
+        states: &mut StateChecker<'_, M>,
         q: &Config,
-        a: &Config,
-        b: &Config,
+        (a, b): (&Config, &Config),
         rest: f64,
         farthest: f64,
     ) -> Result<(f64, f64, Lever), Option<Invalidity>> {
-        let mut world = std::mem::take(&mut self.world);
-        let placed = self.place(q, &mut world).map_err(|why| {
+        let mut world = std::mem::take(&mut states.world);
+        let placed = states.place(q, &mut world).map_err(|why| {
             // A state with no shape, on a motion with no bound, is reported as the latter.
-            self.displacement_bound(q, b).is_finite().then_some(why)
+            states
+                .displacement_bound(q, b)
+                .is_some_and(f64::is_finite)
+                .then_some(why)
         });
         let result = placed.and_then(|sampled| {
             let lever = Lever::of(&world, q, a, b, sampled.chord_gap);
-            let bound = self.part_bound(&lever, q, b, rest);
+            let bound = states.part_bound(&lever, q, b, rest);
             if !bound.is_finite() {
                 return Err(None);
             }
             // Clearance beyond the rest of the motion's travel is not needed, but is looked
             // for up to the resolution, so that the least margin reported means something.
-            let cutoff = bound.min(farthest).max(self.resolution);
-            let margin = self
+            let cutoff = bound.min(farthest).max(self.discrete.resolution);
+            let margin = states
                 .collider
-                .margin(&world, self.required(sampled), cutoff)
+                .margin(&world, states.required(sampled), cutoff)
                 .map_err(Some)?;
             Ok((margin, bound, lever))
         });
-        self.world = world;
+        states.world = world;
         result
-    }
-
-    /// Whether the motion `a -> b` (`a` valid) is certified valid: the discrete check first,
-    /// which rejects most invalid motions in a few states (conservative advancement
-    /// toward an obstacle takes ever smaller steps and spends its budget before it reaches
-    /// one), then [`ValidityChecker::certify`].
-    pub fn check_certified(&mut self, a: &Config, b: &Config) -> bool {
-        // Certification itself checks discretely first for such models.
-        (self.model.shapes_checked_along_motions() || self.check_discrete(a, b))
-            && self.certify(a, b).is_ok()
     }
 
     /// Certifies the motion `a -> b` (`a` valid) by conservative advancement: a state at
@@ -378,48 +506,53 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
     /// then certified all along, the shape's existence at the resolution.
     ///
     /// # Errors
-    /// No finite motion bound (a robot; an elastica change with no equilibrium along it),
-    /// the first invalid state found, or a budget of `8 ceil(V / resolution) + 64` states
-    /// (`V` the motion's displacement bound) spent before the end: a grazing contact.
-    pub fn certify(&mut self, a: &Config, b: &Config) -> Result<Certificate, Uncertified> {
-        if !self.model.certifiable() {
-            return Err(Uncertified::Unbounded);
-        }
-        if self.model.shapes_checked_along_motions() && !self.check_discrete(a, b) {
+    /// No motion bound (a robot; an object resting on pegs; an elastica change with no
+    /// equilibrium along it), the first invalid state found, or a budget of
+    /// `8 ceil(V / resolution) + 64` states (`V` the motion's displacement bound) spent
+    /// before the end: a grazing contact.
+    pub fn certify<M: ShapeModel>(
+        &mut self,
+        states: &mut StateChecker<'_, M>,
+        a: &Config,
+        b: &Config,
+    ) -> Result<Certificate, Uncertified> {
+        if states.model.shapes_checked_along_motions()
+            && !self.discrete.check_discrete(states, a, b)
+        {
             // The discrete check also gives up past the deadline.
-            if self
-                .deadline
-                .is_some_and(|d| std::time::Instant::now() >= d)
-            {
+            if self.discrete.deadline.is_some_and(|d| Instant::now() >= d) {
+                self.discrete.gave_up = true;
                 return Err(Uncertified::Deadline { t: 0.0 });
             }
             return Err(Uncertified::InvalidAlong);
         }
-        let before = self.counts.states;
-        self.check_state(b)
+        let before = states.counts.states;
+        states
+            .check_state(b)
             .map_err(|why| Uncertified::Invalid { t: 1.0, why })?;
-        let whole = self.displacement_bound(a, b);
-        if !whole.is_finite() {
+        let Some(whole) = states.displacement_bound(a, b).filter(|w| w.is_finite()) else {
             return Err(Uncertified::Unbounded);
-        }
-        let budget = 8 * (whole / self.resolution).ceil() as u64 + 64;
+        };
+        let resolution = self.discrete.resolution;
+        let budget = 8 * (whole / resolution).ceil() as u64 + 64;
         let mut least = f64::INFINITY;
         // The margin is 1-Lipschitz in displacement, and each step moves the curve less than
         // the margin it started from: the next margin is below twice it, so looking farther
         // than that finds nothing.
         let mut farthest = f64::INFINITY;
         let mut t = 0.0;
+        let space = self.discrete.space;
         loop {
-            let states = self.counts.states - before;
-            if states > budget {
-                return Err(Uncertified::Budget { t, states });
+            let spent = states.counts.states - before;
+            if spent > budget {
+                return Err(Uncertified::Budget { t, states: spent });
             }
-            if self.past_deadline() {
+            if self.discrete.past_deadline(states) {
                 return Err(Uncertified::Deadline { t });
             }
-            let q = self.space.interpolate(a, b, t);
+            let q = space.interpolate(a, b, t);
             let (margin, rest, lever) = self
-                .advancement_state(&q, a, b, 1.0 - t, farthest)
+                .advancement_state(states, &q, (a, b), 1.0 - t, farthest)
                 .map_err(|why| match why {
                     Some(why) => Uncertified::Invalid { t, why },
                     None => Uncertified::Unbounded,
@@ -431,27 +564,80 @@ impl<M: ShapeModel> ValidityChecker<'_, M> {
             if rest <= allowed {
                 return Ok(Certificate {
                     margin: least,
-                    states: self.counts.states - before,
+                    states: states.counts.states - before,
                 });
             }
             // The part [t, 1] moves at most `rest`; its sub-part [t, t + h] at most
             // `rest h / (1 - t)`. A shorter part's own bound may allow a longer step.
             let mut h = (1.0 - t) * allowed / rest;
-            let rate = self.part_bound(&lever, &q, &self.space.interpolate(a, b, t + h), h) / h;
+            let rate = states.part_bound(&lever, &q, &space.interpolate(a, b, t + h), h) / h;
             if rate > 0.0 {
                 let longer = (allowed / rate).min(1.0 - t);
-                let reach = self.part_bound(
-                    &lever,
-                    &q,
-                    &self.space.interpolate(a, b, t + longer),
-                    longer,
-                );
+                let reach =
+                    states.part_bound(&lever, &q, &space.interpolate(a, b, t + longer), longer);
                 if reach <= allowed {
                     h = longer;
                 }
             }
             t += h;
         }
+    }
+}
+
+impl MotionValidator for CertifiedMotion {
+    /// The discrete check first, which rejects most invalid motions in a few states
+    /// (conservative advancement toward an obstacle takes ever smaller steps and spends its
+    /// budget before it reaches one), then [`CertifiedMotion::certify`].
+    fn check<M: ShapeModel>(
+        &mut self,
+        states: &mut StateChecker<'_, M>,
+        a: &Config,
+        b: &Config,
+    ) -> bool {
+        // Certification itself checks discretely first for such models.
+        (states.model.shapes_checked_along_motions() || self.discrete.check_discrete(states, a, b))
+            && self.certify(states, a, b).is_ok()
+    }
+
+    fn gave_up(&self) -> bool {
+        self.discrete.gave_up
+    }
+}
+
+impl<M: ShapeModel> StateChecker<'_, M> {
+    /// An upper bound on how far any point of the continuous curve moves along the motion
+    /// `a -> b` (or along any part of a motion: `a` and `b` are then the part's ends), or
+    /// `None` when the model has none. A point is `p0 + R(theta) P`, with `P` its place in
+    /// the local frame, so it moves at most the clamp's `|dp|`, plus `|dtheta|` times its
+    /// distance from the clamp (the model's reach), plus the model's bound on how far `P`
+    /// moves.
+    pub fn displacement_bound(&self, a: &Config, b: &Config) -> Option<f64> {
+        let local = self.model.motion_bound(a, b).ok()?;
+        let translation = (b.x - a.x).hypot(b.y - a.y);
+        let turn = wrap_angle(b.theta - a.theta).abs();
+        Some(translation + turn * local.reach + local.travel)
+    }
+
+    /// [`StateChecker::displacement_bound`] of the part `q -> to` of a motion, where `q`'s
+    /// placed points give a tighter bound for the rigid part: over the part a point
+    /// `p + R P` moves by `dp + (R(dtheta) - I) R P` plus at most the model's travel, and
+    /// `(R(dtheta) - I) R P` is `dtheta J R P` within `(dtheta^2 / 2 + |dtheta|^3 / 6)
+    /// |P|` (`J` the quarter turn). `|dp + dtheta J R P|` is convex in `P`, so over the
+    /// polyline it is largest at a sample point; the curve is within the chord gap of the
+    /// polyline. The part is `h` of the motion, whose `lever` is the largest `|dp + dtheta
+    /// J R P_k|` per unit of `h` (both are linear in `h`). The smaller of the two bounds;
+    /// infinite without a bound.
+    fn part_bound(&self, lever: &Lever, q: &Config, to: &Config, h: f64) -> f64 {
+        let Ok(local) = self.model.motion_bound(q, to) else {
+            return f64::INFINITY;
+        };
+        let turn = wrap_angle(to.theta - q.theta).abs();
+        let plain = (to.x - q.x).hypot(to.y - q.y) + turn * local.reach + local.travel;
+        let vector = h * lever.per_unit
+            + turn * lever.chord_gap
+            + turn * turn * (0.5 + turn / 6.0) * local.reach
+            + local.travel;
+        plain.min(vector)
     }
 }
 

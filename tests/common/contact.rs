@@ -1,9 +1,10 @@
 //! An independent recheck of a state of an object that may rest on contact pegs.
 
 use beamplan::beam::{Beam, BeamModel};
-use beamplan::model::{ObjectModel, Resting};
-use beamplan::scene::{ObstacleKind, Scene};
+use beamplan::model::Resting;
+use beamplan::scene::Scene;
 use beamplan::space::Config;
+use beamplan::validity::ObstacleKind;
 use beamplan_contacts::Shape;
 use nalgebra::Point2;
 
@@ -20,7 +21,7 @@ const DENSE: usize = 4001;
 /// by the reaction, cubic on each piece, pushed (never pulled) away from the peg (the
 /// reaction along the outline's normal there), and no point of 4001 inside any peg.
 pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting>, String> {
-    let ObjectModel::Contact(model) = scene.model().map_err(|e| e.to_string())? else {
+    let Some(model) = scene.model.contact_model() else {
         return Err("not a contact scene".into());
     };
     let rest = model.rest(q).map_err(|e| e.to_string())?;
@@ -32,6 +33,7 @@ pub fn recheck_contact_state(scene: &Scene, q: &Config) -> Result<Option<Resting
     };
     // (index, core in the local frame, reach): a circle's centre, a rectangle's corners.
     let pegs: Vec<(usize, Vec<Point2<f64>>, f64)> = scene
+        .problem
         .obstacles
         .iter()
         .filter(|p| p.contact)

@@ -1,8 +1,10 @@
 //! An independent recheck of a state of an object held at both ends.
 
-use beamplan::geometry::{Point, convex_contains, place, segment_segment_distance_sq};
-use beamplan::scene::{ObstacleKind, Scene};
+use beamplan::geometry::{Point, place, segment_segment_distance_sq};
+use beamplan::scene::Scene;
 use beamplan::space::Config;
+use beamplan::validity::ObstacleKind;
+use beamplan::validity::convex_contains;
 
 /// The held elastica (on the scene's branch) solved again at 129 points meets the far
 /// gripper's pose (position and tangent angle) to 1e-9, is
@@ -29,13 +31,13 @@ pub fn recheck_held_state(scene: &Scene, q: &Config) -> Result<(), String> {
         .iter()
         .map(|p| place(p, q.x, q.y, frame))
         .collect();
-    let (min, max) = (scene.workspace.min, scene.workspace.max);
+    let (min, max) = (scene.problem.workspace.min, scene.problem.workspace.max);
     for w in &world {
         if w.x - r <= min.x || w.y - r <= min.y || w.x + r >= max.x || w.y + r >= max.y {
             return Err(format!("outside the workspace at {w:?}"));
         }
     }
-    for o in &scene.obstacles {
+    for o in &scene.problem.obstacles {
         let ObstacleKind::Rectangle { .. } = o.kind else {
             return Err("the held scenes' obstacles are rectangles".into());
         };

@@ -3,9 +3,9 @@
 
 use std::path::Path;
 
-use beamplan::planning::{PlanRequest, Planned, plan_scene};
+use beamplan::planning::Algorithm;
+use beamplan::planning::{PlanRequest, Planned};
 use beamplan::scene::Scene;
-use beamplan::settings::Algorithm;
 
 /// A 4 x 3 workspace, a straight-start object of length 1 with `object` extra keys, the
 /// given obstacle tables, start and goal left and right.
@@ -69,7 +69,7 @@ pub fn plan_first(scene: &Scene, algorithm: Algorithm, seed: u64) -> Planned {
         algorithm,
         seed,
         first_solution: true,
-        ..PlanRequest::for_scene(scene)
+        ..scene.request()
     };
-    plan_scene(scene, &request, None).unwrap()
+    scene.plan(&request, None).unwrap()
 }

@@ -1,18 +1,15 @@
 //! `beamplan shape --support X,Y[,SIDE] ... | --surface flat|circle:R`: the beam through
 //! frictionless roller supports, or lying on a flat or circular surface from the clamp
-//! (the paper's Sections 3-4 and Fig. 2), from `crates/contacts`. Koh-Liu maps to the
-//! paper's Fourier families, cubic to the clamped cubic spline (the exact small-deflection
-//! optimum through the supports) and the cubic free part on a surface.
+//! (the paper's Sections 3-4 and Fig. 2), from [`crate::model::supports`].
 
-use beamplan_contacts::{
-    ContactError, Family, ObstacleSide, Shape, SupportedBeam, Surface, SurfaceBeam, SurfaceFamily,
-};
-use nalgebra::Point2;
 use serde::Serialize;
 
 use super::{LoadReport, ShapeArgs, ShapeReport};
+use crate::beam::BeamModel;
 use crate::cli::CliError;
-use crate::model::ModelKind;
+use crate::geometry::Point;
+use crate::model::supports::{ContactError, ObstacleSide, Surface, on_supports, on_surface};
+use crate::model::{Equilibrium, ModelKind};
 
 /// One support's contact state in the JSON.
 #[derive(Serialize)]
@@ -56,13 +53,9 @@ fn side(text: &str) -> Option<ObstacleSide> {
     }
 }
 
-/// The supports of `--support X,Y[,SIDE]` flags and the sides given with them.
-type Supports = (Vec<Point2<f64>>, Vec<Option<ObstacleSide>>);
-
 /// The supports `X,Y[,SIDE]` of `--support` flags.
-fn supports(args: &ShapeArgs) -> Result<Supports, CliError> {
-    let mut points = Vec::new();
-    let mut sides = Vec::new();
+fn supports(args: &ShapeArgs) -> Result<Vec<(Point, Option<ObstacleSide>)>, CliError> {
+    let mut supports = Vec::new();
     for text in &args.support {
         let bad = |why: &str| CliError::Flags(format!("--support {text}"), why.to_string());
         let parts: Vec<&str> = text.split(',').collect();
@@ -76,13 +69,14 @@ fn supports(args: &ShapeArgs) -> Result<Supports, CliError> {
                 .parse::<f64>()
                 .map_err(|e| bad(&format!("{e}: X and Y are numbers")))
         };
-        points.push(Point2::new(number(parts[0])?, number(parts[1])?));
-        sides.push(match parts.get(2) {
+        let at = Point::new(number(parts[0])?, number(parts[1])?);
+        let given = match parts.get(2) {
             None => None,
             Some(s) => Some(side(s).ok_or_else(|| bad("SIDE is below or above"))?),
-        });
+        };
+        supports.push((at, given));
     }
-    Ok((points, sides))
+    Ok(supports)
 }
 
 fn surface(text: &str) -> Result<Surface, CliError> {
@@ -103,23 +97,12 @@ fn surface(text: &str) -> Result<Surface, CliError> {
     }
 }
 
-/// `[v, v', v'', v''']` at both ends → the clamp's and the free end's loads (unit EI,
-/// small-deflection reading, as the beams'); reactions are reported apart.
-fn loads(at0: [f64; 4], at_l: [f64; 4]) -> LoadReport {
-    LoadReport {
-        clamp_force: [0.0, at0[3]],
-        clamp_moment: -at0[2],
-        tip_force: [0.0, -at_l[3]],
-        tip_moment: at_l[2],
-    }
-}
-
 /// The report of a shape in contact (`args.support` or `args.surface` given).
 pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
     let model_flags = format!("--model {}", args.model);
-    let (family, surface_family) = match args.model {
-        ModelKind::KohLiu => (Family::Fourier, SurfaceFamily::Fourier),
-        ModelKind::Cubic => (Family::Spline, SurfaceFamily::Cubic),
+    let beam = match args.model {
+        ModelKind::KohLiu => BeamModel::KohLiu,
+        ModelKind::Cubic => BeamModel::Cubic,
         ModelKind::Elastica => {
             return Err(CliError::Flags(
                 model_flags,
@@ -150,18 +133,25 @@ pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
     }
     let contact = |e: ContactError| CliError::Flags(flags.clone(), e.to_string());
     let samples = args.samples as usize;
-    let base = |span: f64, arc: f64, energy: f64, points: Vec<Point2<f64>>, loads| ShapeReport {
+    let object = (args.length, args.extensible);
+    let end = (args.delta, args.phi);
+    let base = |e: &Equilibrium, points: &[Point]| ShapeReport {
         model: args.model,
         extensible: args.extensible,
         held: "one",
         length: args.length,
         delta: args.delta,
         phi: args.phi,
-        span,
-        arc_length: arc,
-        energy,
+        span: e.span,
+        arc_length: e.arc_length,
+        energy: e.energy,
         points: points.iter().map(|p| [p.x, p.y]).collect(),
-        loads,
+        loads: LoadReport {
+            clamp_force: e.loads.clamp_force,
+            clamp_moment: e.loads.clamp_moment,
+            tip_force: e.loads.tip_force,
+            tip_moment: e.loads.tip_moment,
+        },
         stability: None,
         supports: None,
         contact_valid: None,
@@ -183,18 +173,8 @@ pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
                     "below or above".into(),
                 )
             })?;
-            let beam = SurfaceBeam::new(kind, on, surface_family, args.length, args.extensible)
-                .map_err(contact)?;
-            let shape = beam.shape(args.delta, args.phi).map_err(contact)?;
-            let l = shape.span();
-            let point = shape.contact_point();
-            let mut report = base(
-                l,
-                shape.arc_length(),
-                shape.curvature_energy(),
-                shape.points(samples).map_err(contact)?,
-                loads(shape.derivatives4(0.0), shape.derivatives4(l)),
-            );
+            let lying = on_surface(beam, object, (kind, on), end, samples).map_err(contact)?;
+            let mut report = base(&lying.equilibrium, &lying.points);
             report.surface = Some(SurfaceReport {
                 kind: if matches!(kind, Surface::Flat) {
                     "flat"
@@ -206,75 +186,35 @@ pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
                     Surface::Circle { radius } => Some(radius),
                 },
                 side: on.name(),
-                contact_x: shape.contact_x(),
-                contact_point: [point.x, point.y],
-                wrapped_length: shape.wrapped_length(),
-                free_span: shape.free_span(),
-                contact_force: shape.contact_force(),
-                contact_pushes: shape.contact_pushes(),
-                feasible: shape.feasible(),
+                contact_x: lying.contact_x,
+                contact_point: [lying.contact_point.x, lying.contact_point.y],
+                wrapped_length: lying.wrapped_length,
+                free_span: lying.free_span,
+                contact_force: lying.contact_force,
+                contact_pushes: lying.contact_pushes,
+                feasible: lying.feasible,
             });
             Ok(report)
         }
         None => {
-            let (points, sides) = supports(args)?;
-            let beam = SupportedBeam::new(family, args.length, args.extensible, &points)
-                .map_err(contact)?;
-            let shape = beam.shape(args.delta, args.phi).map_err(contact)?;
-            let l = shape.span();
-            let mut report = base(
-                l,
-                shape.arc_length(),
-                shape.curvature_energy(),
-                shape.points(samples).map_err(contact)?,
-                loads(shape.derivatives4(0.0), shape.derivatives4(l)),
-            );
-            // The library sorts the supports by x (distinct: it refuses near-coincident
-            // ones) and reports them off its curve: match each to the given one by x.
-            let sorted: Vec<usize> = shape
-                .supports()
-                .iter()
-                .map(|p| {
-                    (0..points.len())
-                        .min_by(|&i, &j| {
-                            (points[i].x - p.x)
-                                .abs()
-                                .total_cmp(&(points[j].x - p.x).abs())
-                        })
-                        .unwrap_or(0)
-                })
-                .collect();
-            let given = |i: &usize| sides[*i];
-            // The library classifies every contact; a support given no side is classified
-            // against the side its reaction needs (so it pushes) and reported as unknown.
-            let reactions = shape.reactions();
-            let sides: Vec<ObstacleSide> = sorted
-                .iter()
-                .zip(reactions)
-                .map(|(i, &r)| {
-                    given(i).unwrap_or(ObstacleSide::required_for(r).unwrap_or(ObstacleSide::Below))
-                })
-                .collect();
-            let classified = shape.contacts(&sides).map_err(contact)?;
-            let all_given = sorted.iter().all(|i| given(i).is_some());
-            let valid = all_given.then_some(classified.valid);
+            let supported =
+                on_supports(beam, object, &supports(args)?, end, samples).map_err(contact)?;
+            let mut report = base(&supported.equilibrium, &supported.points);
             report.supports = Some(
-                sorted
+                supported
+                    .supports
                     .iter()
-                    .zip(&classified.contacts)
-                    .map(|(i, c)| SupportReport {
-                        x: points[*i].x,
-                        y: points[*i].y,
-                        reaction: c.reaction,
-                        pushes_from: ObstacleSide::required_for(c.reaction)
-                            .filter(|_| c.reaction.abs() > classified.tolerance)
-                            .map(ObstacleSide::name),
-                        side: given(i).map(ObstacleSide::name),
-                        pushes: given(i).map(|_| c.pushes),
+                    .map(|s| SupportReport {
+                        x: s.at.x,
+                        y: s.at.y,
+                        reaction: s.reaction,
+                        pushes_from: s.pushes_from.map(ObstacleSide::name),
+                        side: s.side.map(ObstacleSide::name),
+                        pushes: s.pushes,
                     })
                     .collect(),
             );
-            report.contact_valid = valid;
+            report.contact_valid = supported.valid;
             Ok(report)
         }
     }

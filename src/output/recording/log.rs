@@ -7,20 +7,23 @@ use rerun::blueprint::{
 };
 use rerun::{LineStrips2D, Points2D, Radius, RecordingStream, Scalars, Transform3D};
 
-use crate::geometry::Point;
-use crate::model::{ChainModel, ObjectModel, ShapeModel};
-use crate::placement::{GRIPPER_SHARE, densify, gripper_outlines, world_curve};
+use crate::geometry::{Point, place};
+use crate::model::{ChainModel, ObjectModel, ShapeModel, world_curve};
 use crate::planning::SearchObserver;
-use crate::scene::{Held, Scene};
-use crate::space::{Config, StateSpace};
+use crate::scene::Scene;
+use crate::space::{Config, StateSpace, densify};
 
 /// The entity paths of a plan's recording.
 pub mod entity {
     /// Parent of everything drawn in the plane (it flips the viewer's y axis up).
     pub const WORLD: &str = "world";
+    /// The workspace's outline.
     pub const WORKSPACE: &str = "world/scene/workspace";
+    /// The obstacles' outlines.
     pub const OBSTACLES: &str = "world/scene/obstacles";
+    /// The start's curve.
     pub const START: &str = "world/scene/start";
+    /// The goal's curve.
     pub const GOAL: &str = "world/scene/goal";
     /// Batches `world/search/samples/NNNN`: clamped ends of sampled configurations.
     pub const SAMPLES: &str = "world/search/samples";
@@ -32,7 +35,9 @@ pub mod entity {
     pub const RAW: &str = "world/raw";
     /// The final path: end traces (static) and, per step, the curve and its ends.
     pub const TRACES: &str = "world/solution/traces";
+    /// The curve at each step.
     pub const CURVE: &str = "world/solution/curve";
+    /// Its two ends at each step.
     pub const ENDS: &str = "world/solution/ends";
     /// A robot fitted onto the curve at each step (`plan --record-chain N`): modules and
     /// joints.
@@ -50,7 +55,9 @@ pub mod entity {
     pub const CONTACT: &str = "world/solution/contact";
     /// ... and the peg's reaction per unit EI (0 while free).
     pub const REACTION: &str = "reaction";
+    /// The search's timeline.
     pub const ITERATION: &str = "iteration";
+    /// The solution's timeline.
     pub const STEP: &str = "step";
 }
 
@@ -92,8 +99,6 @@ pub struct PlanLog<'r> {
     model: &'r ObjectModel,
     samples: usize,
     chain: Option<&'r ChainModel>,
-    /// Gripper size, for an object held at both ends.
-    grippers: Option<f64>,
 }
 
 /// Drawn width of curves: a fixed on-screen width, since the object's own radius is
@@ -110,10 +115,6 @@ impl<'r> PlanLog<'r> {
             model,
             samples: model.samples().max(32),
             chain: None,
-            grippers: match model {
-                ObjectModel::Held(m) => Some(GRIPPER_SHARE * m.length()),
-                _ => None,
-            },
         }
     }
 
@@ -140,7 +141,7 @@ impl<'r> PlanLog<'r> {
                 .with_contents([format!("/{}", entity::ENERGY)])
                 .into(),
         ];
-        if scene.object.held == Held::Both {
+        if self.model.stability_margin(&scene.start).is_some() {
             views.push(
                 TimeSeriesView::new("stability margin")
                     .with_origin("/")
@@ -148,7 +149,7 @@ impl<'r> PlanLog<'r> {
                     .into(),
             );
         }
-        if matches!(self.model, ObjectModel::Contact(_)) {
+        if self.model.contacts(&scene.start).is_some() {
             views.push(
                 TimeSeriesView::new("contact reaction")
                     .with_origin("/")
@@ -170,7 +171,7 @@ impl<'r> PlanLog<'r> {
         // The viewer's 2D views point y down; the scene's y points up.
         s.log_static(entity::WORLD, &Transform3D::from_scale([1.0, -1.0, 1.0]))
             .ok();
-        let (min, max) = (scene.workspace.min, scene.workspace.max);
+        let (min, max) = (scene.problem.workspace.min, scene.problem.workspace.max);
         let corners = [
             (min.x, min.y),
             (max.x, min.y),
@@ -184,7 +185,8 @@ impl<'r> PlanLog<'r> {
             &LineStrips2D::new([frame]).with_colors([SOLUTION]),
         )
         .ok();
-        let outlines = scene.obstacles.iter().map(|o| {
+        let obstacles = &scene.problem.obstacles;
+        let outlines = obstacles.iter().map(|o| {
             let mut outline: Vec<[f32; 2]> = o.outline(64).iter().map(xy).collect();
             outline.push(outline[0]);
             outline
@@ -196,12 +198,7 @@ impl<'r> PlanLog<'r> {
                 .with_draw_order(layer::SCENE)
                 .with_show_labels(false)
                 .with_radii([Radius::new_ui_points(2.0)])
-                .with_labels(
-                    scene
-                        .obstacles
-                        .iter()
-                        .map(|o| format!("obstacle {}", o.index)),
-                ),
+                .with_labels(obstacles.iter().map(|o| format!("obstacle {}", o.index))),
         )
         .ok();
         for (path, q, color) in [
@@ -228,33 +225,19 @@ impl<'r> PlanLog<'r> {
 
     /// The grippers' outlines at `q` (an object held at both ends only).
     fn jaws(&self, q: &Config) -> Option<LineStrips2D> {
-        let size = self.grippers?;
-        let [first, far] =
-            gripper_outlines(q, size).map(|jaw| jaw.iter().map(xy).collect::<Vec<_>>());
+        let [first, far] = self
+            .model
+            .grippers(q)?
+            .map(|jaw| jaw.iter().map(xy).collect::<Vec<_>>());
         Some(LineStrips2D::new([first, far]).with_radii([Radius::new_ui_points(2.5)]))
     }
 
-    /// The stability margin of `q`'s held equilibrium (`None` for other objects, or
-    /// where it has no shape).
-    fn stability_margin(&self, q: &Config) -> Option<f64> {
-        let ObjectModel::Held(m) = self.model else {
-            return None;
-        };
-        match m.solve(q).ok()?.stability().ok()? {
-            elastica::Stability::Stable { end_determinant } => Some(end_determinant),
-            elastica::Stability::Unstable { .. } => Some(0.0),
-        }
-    }
-
     /// For an object that may rest on pegs: `q`'s contact point (world) and reaction, or
-    /// `Some(None)` while free; `None` for other objects or where `q` has no shape.
+    /// `Some(None)` while free; `None` for other objects.
     fn contact(&self, q: &Config) -> Option<Option<(Point, f64)>> {
-        let ObjectModel::Contact(m) = self.model else {
-            return None;
-        };
-        let contact = m.rest(q).ok()?.map(|r| r.contact);
-        Some(contact.map(|c| {
-            let point = crate::geometry::place(&c.point, q.x, q.y, q.theta.sin_cos());
+        let contacts = self.model.contacts(q)?;
+        Some(contacts.first().map(|c| {
+            let point = place(&c.point, q.x, q.y, q.theta.sin_cos());
             (point, c.reaction)
         }))
     }
@@ -347,7 +330,7 @@ impl<'r> PlanLog<'r> {
                 )
                 .ok();
             }
-            if let Some(margin) = self.stability_margin(q) {
+            if let Some(margin) = self.model.stability_margin(q) {
                 s.log(entity::STABILITY, &Scalars::new([margin])).ok();
             }
             if let Some(contact) = self.contact(q) {

@@ -1,61 +1,10 @@
-//! The choices a scene's `[planner]` table or the command line makes: which planner,
-//! which motion check, which objective. A leaf module, so that scenes, planners and the
-//! command line share one list of each without importing one another.
+//! The choices a scene's `[planner]` table or the command line makes besides the planner
+//! ([`super::Algorithm`]): which motion check, which objective.
 
 use std::fmt;
 use std::str::FromStr;
 
 use clap::builder::PossibleValue;
-
-/// The planners beamplan offers; [`Algorithm::ALL`] is the one list every registry,
-/// message and help text is derived from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Algorithm {
-    Prm,
-    Rrt,
-    RrtConnect,
-    RrtStar,
-    TwoStage,
-}
-
-impl Algorithm {
-    pub const ALL: [Algorithm; 5] = [
-        Algorithm::Prm,
-        Algorithm::Rrt,
-        Algorithm::RrtConnect,
-        Algorithm::RrtStar,
-        Algorithm::TwoStage,
-    ];
-
-    /// The name used in scene files and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Algorithm::Prm => "prm",
-            Algorithm::Rrt => "rrt",
-            Algorithm::RrtConnect => "rrt-connect",
-            Algorithm::RrtStar => "rrt-star",
-            Algorithm::TwoStage => "two-stage",
-        }
-    }
-
-    /// One line on what the planner does (for `--help`).
-    pub fn summary(self) -> &'static str {
-        match self {
-            Algorithm::Prm => "roadmap of valid samples linked to their nearest; shortest path",
-            Algorithm::Rrt => "one tree grown toward samples, 5 % goal bias",
-            Algorithm::RrtConnect => "two trees, greedy connection (the default)",
-            Algorithm::RrtStar => "asymptotically optimal tree for --objective, anytime",
-            Algorithm::TwoStage => {
-                "the paper's Section 5.2: the clamped end's trajectory, then the deformations"
-            }
-        }
-    }
-
-    /// `"prm, rrt, ..."`: the names, for messages.
-    pub fn names() -> String {
-        Algorithm::ALL.map(Algorithm::name).join(", ")
-    }
-}
 
 /// How motions between configurations are checked.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -73,12 +22,14 @@ pub enum MotionCheck {
 }
 
 impl MotionCheck {
+    /// Every mode, in the order help and messages list them.
     pub const ALL: [MotionCheck; 3] = [
         MotionCheck::Lazy,
         MotionCheck::Discrete,
         MotionCheck::Certified,
     ];
 
+    /// The name used in scene files and on the command line.
     pub fn name(self) -> &'static str {
         match self {
             MotionCheck::Lazy => "lazy",
@@ -114,6 +65,7 @@ pub enum ObjectiveKind {
 }
 
 impl ObjectiveKind {
+    /// The name used on the command line (`weighted:W` for a weighted sum).
     pub fn name(self) -> String {
         match self {
             ObjectiveKind::PathLength => "length".into(),
@@ -127,23 +79,12 @@ impl ObjectiveKind {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("unknown {what} \"{name}\": use one of {choices}")]
 pub struct UnknownName {
+    /// What kind of name (`planner`, `motion check`, `objective`).
     pub what: &'static str,
+    /// The name given.
     pub name: String,
+    /// The names accepted.
     pub choices: String,
-}
-
-impl FromStr for Algorithm {
-    type Err = UnknownName;
-    fn from_str(s: &str) -> Result<Algorithm, UnknownName> {
-        Algorithm::ALL
-            .into_iter()
-            .find(|a| a.name() == s)
-            .ok_or_else(|| UnknownName {
-                what: "planner",
-                name: s.into(),
-                choices: Algorithm::names(),
-            })
-    }
 }
 
 impl FromStr for MotionCheck {
@@ -181,12 +122,6 @@ impl FromStr for ObjectiveKind {
     }
 }
 
-impl fmt::Display for Algorithm {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
 impl fmt::Display for MotionCheck {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
@@ -194,15 +129,6 @@ impl fmt::Display for MotionCheck {
 }
 
 // The command line lists the choices, with their summaries, from the same lists.
-impl clap::ValueEnum for Algorithm {
-    fn value_variants<'a>() -> &'a [Self] {
-        &Algorithm::ALL
-    }
-    fn to_possible_value(&self) -> Option<PossibleValue> {
-        Some(PossibleValue::new(self.name()).help(self.summary()))
-    }
-}
-
 impl clap::ValueEnum for MotionCheck {
     fn value_variants<'a>() -> &'a [Self] {
         &MotionCheck::ALL

@@ -5,10 +5,10 @@
 use std::fmt::Write;
 
 use crate::geometry::Point;
-use crate::model::ShapeError;
-use crate::placement::{densify, gripper_outlines, world_curve};
-use crate::scene::{Held, ObstacleKind, Scene};
-use crate::space::{Config, StateSpace};
+use crate::model::{ShapeError, ShapeModel, world_curve};
+use crate::scene::Scene;
+use crate::space::{Config, StateSpace, densify};
+use crate::validity::ObstacleKind;
 
 /// Width of the picture in pixels; the height follows the workspace's aspect ratio.
 const WIDTH_PX: f64 = 800.0;
@@ -50,8 +50,8 @@ fn points(curve: &[Point]) -> String {
 /// When a configuration of the path has no shape for the scene's object (a path planned on
 /// this scene always has).
 pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<String, ShapeError> {
-    let model = scene.model()?;
-    let (min, max) = (scene.workspace.min, scene.workspace.max);
+    let model = &scene.model;
+    let (min, max) = (scene.problem.workspace.min, scene.problem.workspace.max);
     let (w, h) = (max.x - min.x, max.y - min.y);
     let pad = 0.03 * w.max(h);
     let scale = WIDTH_PX / (w + 2.0 * pad);
@@ -62,8 +62,6 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
     } else {
         1.5 * px
     };
-    let held_both = scene.object.held == Held::Both;
-    let gripper = crate::placement::GRIPPER_SHARE * scene.object.length;
     let mut svg = String::new();
     let _ = writeln!(
         svg,
@@ -95,7 +93,7 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
         svg,
         r##"<g class="obstacles" fill="#9a9aa6" stroke="#5a5a66" stroke-width="{px}">"##
     );
-    for obstacle in &scene.obstacles {
+    for obstacle in &scene.problem.obstacles {
         match &obstacle.kind {
             ObstacleKind::Circle { center, radius } => {
                 let _ = writeln!(
@@ -116,13 +114,13 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
     }
     let _ = writeln!(svg, "</g>");
     if let Some(path) = path {
-        let space = scene.space();
+        let space = scene.space;
         let length: f64 = path.windows(2).map(|w| space.distance(&w[0], &w[1])).sum();
         let dense = densify(&space, path, (length / 200.0).max(1e-9));
         let mut free = Vec::with_capacity(dense.len());
         for q in &dense {
             free.push(
-                *world_curve(&model, q, 2)?
+                *world_curve(model, q, 2)?
                     .last()
                     .unwrap_or(&Point::new(q.x, q.y)),
             );
@@ -146,20 +144,18 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
         let ghosts = style.ghosts;
         for i in 1..=ghosts {
             let at = (i * (dense.len() - 1)) / (ghosts + 1);
-            let curve = world_curve(&model, &dense[at], CURVE_POINTS)?;
+            let curve = world_curve(model, &dense[at], CURVE_POINTS)?;
             let _ = writeln!(
                 svg,
                 r##"<polyline class="ghost" points="{}" stroke="#3c64b4" stroke-opacity="0.35" stroke-width="{object_width}"/>"##,
                 points(&curve)
             );
-            if held_both {
-                for jaw in gripper_outlines(&dense[at], gripper) {
-                    let _ = writeln!(
-                        svg,
-                        r##"<polyline class="ghost-gripper" points="{}" stroke="#3c64b4" stroke-opacity="0.5" stroke-width="{px}"/>"##,
-                        points(&jaw)
-                    );
-                }
+            for jaw in model.grippers(&dense[at]).into_iter().flatten() {
+                let _ = writeln!(
+                    svg,
+                    r##"<polyline class="ghost-gripper" points="{}" stroke="#3c64b4" stroke-opacity="0.5" stroke-width="{px}"/>"##,
+                    points(&jaw)
+                );
             }
         }
         let _ = writeln!(svg, "</g>");
@@ -168,7 +164,7 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
         ("start", &scene.start, "#28a046"),
         ("goal", &scene.goal, "#c83c32"),
     ] {
-        let curve = world_curve(&model, q, CURVE_POINTS)?;
+        let curve = world_curve(model, q, CURVE_POINTS)?;
         let _ = writeln!(
             svg,
             r#"<polyline class="{class}" points="{}" stroke="{color}" stroke-width="{object_width}"/>"#,
@@ -181,15 +177,13 @@ pub fn render(scene: &Scene, path: Option<&[Config]>, style: Style) -> Result<St
             q.y,
             3.0 * px
         );
-        if held_both {
-            for jaw in gripper_outlines(q, gripper) {
-                let _ = writeln!(
-                    svg,
-                    r#"<polyline class="{class}-gripper" points="{}" stroke="{color}" stroke-width="{}"/>"#,
-                    points(&jaw),
-                    2.0 * px
-                );
-            }
+        for jaw in model.grippers(q).into_iter().flatten() {
+            let _ = writeln!(
+                svg,
+                r#"<polyline class="{class}-gripper" points="{}" stroke="{color}" stroke-width="{}"/>"#,
+                points(&jaw),
+                2.0 * px
+            );
         }
     }
     let _ = writeln!(svg, "</g>");

@@ -15,7 +15,7 @@ use rerun::{RecordingStream, RecordingStreamBuilder};
 
 pub use log::{PlanLog, SearchRecorder, entity};
 
-use crate::output::{register_temporary, temporary_path};
+use super::staging::{register_temporary, release_temporary, temporary_path};
 
 /// Application id under which every beamplan recording is filed in the viewer.
 pub const APPLICATION_ID: &str = "beamplan";
@@ -29,33 +29,56 @@ pub enum RecordingError {
     #[error(
         "cannot create the recording {path}: {reason}; check that its directory exists and is writable"
     )]
-    Create { path: PathBuf, reason: String },
+    /// The recording's file cannot be created.
+    Create {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        reason: String,
+    },
     #[error(
         "cannot start the recording stream: {0}; this is a Rerun SDK failure, please report it"
     )]
+    /// The Rerun SDK cannot start a stream.
     Stream(String),
     #[error(
         "cannot start the Rerun viewer: {0}; install it with `pip install rerun-sdk==0.36.3` so that `rerun` is on PATH, or use --rrd FILE"
     )]
+    /// The viewer cannot be started.
     Spawn(String),
     #[error("'{url}' is not a viewer address: {reason}; use the form {DEFAULT_VIEWER_URL}")]
-    Url { url: String, reason: String },
+    /// A viewer address that cannot be used.
+    Url {
+        /// The address given.
+        url: String,
+        /// Why.
+        reason: String,
+    },
     #[error(
         "cannot finish the recording {path}: {reason}; the previous file, if any, is untouched"
     )]
-    Finish { path: PathBuf, reason: String },
+    /// The recording cannot be flushed or moved into place.
+    Finish {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        reason: String,
+    },
 }
 
 /// Where a recording goes: any of a file, a viewer spawned for it, a running viewer.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Destinations {
+    /// A file to write the recording to (atomically).
     pub file: Option<PathBuf>,
+    /// Whether to start a viewer and stream to it.
     pub spawn: bool,
     /// A viewer's gRPC proxy address, e.g. [`DEFAULT_VIEWER_URL`].
     pub connect: Option<String>,
 }
 
 impl Destinations {
+    /// Whether the recording goes nowhere.
     pub fn is_empty(&self) -> bool {
         self.file.is_none() && !self.spawn && self.connect.is_none()
     }
@@ -124,12 +147,13 @@ impl Recording {
         Ok(Recording { stream, file })
     }
 
+    /// The stream to log into.
     pub fn stream(&self) -> &RecordingStream {
         &self.stream
     }
 
     /// Flushes everything; returns the file's `(temporary, target)` paths, if any, for the
-    /// caller to commit with the run's other outputs ([`crate::output::Outputs::adopt`]).
+    /// caller to commit with the run's other outputs ([`super::Outputs::adopt`]).
     ///
     /// # Errors
     /// [`RecordingError::Finish`] when flushing fails (the temporary file is removed).
@@ -161,7 +185,7 @@ impl Recording {
         let Some((temporary, path)) = self.finish()? else {
             return Ok(None);
         };
-        let mut outputs = crate::output::Outputs::default();
+        let mut outputs = super::Outputs::default();
         outputs.adopt(temporary, &path);
         outputs
             .commit()
@@ -182,7 +206,7 @@ impl Drop for Recording {
                 RecordingStream::disabled(),
             ));
             let _ = std::fs::remove_file(&temporary);
-            crate::output::release_temporary(&temporary);
+            release_temporary(&temporary);
         }
     }
 }

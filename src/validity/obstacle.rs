@@ -1,38 +1,62 @@
-//! Obstacles as the scene file describes them, and the check that a polygon is simple.
+//! Obstacles, and the check that a polygon is simple.
 
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
-use super::error::Problem;
 use crate::geometry::{Point, cross, segments_touch, signed_area};
 
-/// An obstacle as the scene file describes it.
+/// An obstacle's shape.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ObstacleKind {
+    /// A disc.
     Circle {
+        /// Its centre.
         center: Point,
+        /// Its radius.
         radius: f64,
     },
-    /// Rotated by `angle` (radians, counter-clockwise) about its center.
+    /// A rectangle rotated by `angle` (radians, counter-clockwise) about its center.
     Rectangle {
+        /// Its centre.
         center: Point,
+        /// Half its width and height before the rotation.
         half_extents: [f64; 2],
+        /// The rotation.
         angle: f64,
     },
     /// A simple polygon, convex or not, in either orientation.
     Polygon {
+        /// Its vertices in order (the last joined to the first).
         vertices: Vec<Point>,
     },
 }
 
-/// One obstacle of a scene.
+/// Why a polygon is not a usable obstacle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum PolygonFault {
+    /// Fewer than three vertices.
+    #[error("a polygon needs at least 3 vertices, not {0}")]
+    TooFewVertices(usize),
+    /// Two edges that are not neighbours meet, or neighbours fold back along each other.
+    #[error(
+        "the polygon intersects itself: edge {0} (from vertex {0}) meets edge {1}; give the vertices in order around a simple polygon"
+    )]
+    SelfIntersecting(usize, usize),
+    /// No area, or a vertex repeated.
+    #[error("the polygon has no area (its vertices are collinear or repeated)")]
+    Degenerate,
+}
+
+/// One obstacle of a problem.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Obstacle {
     /// Its position in the scene file's `[[obstacles]]` list.
     pub index: usize,
+    /// Its shape.
     pub kind: ObstacleKind,
     /// The object may rest on it (a circle: a round peg; a rectangle: a block): a
-    /// frictionless roller support that only pushes. Collision checks leave it to the shape model ([`crate::model::ContactModel`]).
+    /// frictionless roller support that only pushes. Collision checks leave it to the shape
+    /// model ([`crate::model::ContactModel`]).
     pub contact: bool,
 }
 
@@ -75,11 +99,11 @@ impl Obstacle {
 /// only when their boxes overlap).
 ///
 /// # Errors
-/// The first [`Problem`] found.
-pub fn check_simple_polygon(v: &[Point]) -> Result<(), Problem> {
+/// The first [`PolygonFault`] found.
+pub fn check_simple_polygon(v: &[Point]) -> Result<(), PolygonFault> {
     let n = v.len();
     if n < 3 {
-        return Err(Problem::TooFewVertices(n));
+        return Err(PolygonFault::TooFewVertices(n));
     }
     let scale = v
         .iter()
@@ -87,7 +111,7 @@ pub fn check_simple_polygon(v: &[Point]) -> Result<(), Problem> {
         .fold(0.0, f64::max)
         .max(1e-300);
     if signed_area(v).abs() <= 1e-12 * scale * scale || (0..n).any(|i| v[i] == v[(i + 1) % n]) {
-        return Err(Problem::Degenerate);
+        return Err(PolygonFault::Degenerate);
     }
     let edge = |i: usize| (&v[i], &v[(i + 1) % n]);
     let boxes: Vec<Aabb> = (0..n)
@@ -122,7 +146,7 @@ pub fn check_simple_polygon(v: &[Point]) -> Result<(), Problem> {
         }
     }
     match first {
-        Some((i, j)) => Err(Problem::SelfIntersecting(i, j)),
+        Some((i, j)) => Err(PolygonFault::SelfIntersecting(i, j)),
         None => Ok(()),
     }
 }

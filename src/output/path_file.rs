@@ -9,10 +9,14 @@ use crate::model::ModelKind;
 /// The object as the path file describes it.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ObjectReport {
+    /// Arc length (or span when extensible).
     pub length: f64,
+    /// Half-thickness.
     pub radius: f64,
+    /// The curve model's name.
     #[serde(serialize_with = "model_name", deserialize_with = "model_from_name")]
     pub model: ModelKind,
+    /// Whether `length` is the span.
     pub extensible: bool,
     /// `one` (the far end free) or `both` (two grippers: waypoints of six numbers).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -25,22 +29,29 @@ pub struct ObjectReport {
 /// The robot of a `[robot]` scene, in the path file.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RobotReport {
+    /// How many modules.
     pub modules: usize,
+    /// The joint limit in radians, if any.
     pub joint_limit: Option<f64>,
 }
 
 /// One path file.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct PathFile {
+    /// The scene's `name`.
     pub scene: String,
+    /// The planner.
     #[serde(default)]
     pub algorithm: String,
+    /// The random seed.
     #[serde(default)]
     pub seed: u64,
+    /// Whether a path was found.
     pub solved: bool,
     /// Seconds of search (and of its certification in lazy mode).
     #[serde(default)]
     pub time_s: f64,
+    /// The object planned.
     #[serde(default)]
     pub object: Option<ObjectReport>,
     /// Five numbers each, or six for an object held at both ends.
@@ -48,6 +59,7 @@ pub struct PathFile {
     /// Why the run did not solve, when it did not.
     #[serde(default)]
     pub reason: Option<String>,
+    /// How motions were checked: `lazy`, `discrete` or `certified`.
     #[serde(default)]
     pub motion_check: Option<String>,
     /// The least clearance margin certified along the path (null in discrete mode).
@@ -60,20 +72,28 @@ pub struct PathFile {
     /// more time.
     #[serde(default)]
     pub cut_short: bool,
+    /// The run's time limit in seconds.
     #[serde(default)]
     pub time_limit_s: Option<f64>,
+    /// Seconds of post-processing (shortcutting, the energy pass).
     #[serde(default)]
     pub post_s: f64,
+    /// Search iterations.
     #[serde(default)]
     pub iterations: u64,
+    /// Shapes checked (motion checks included) by the search and its certification.
     #[serde(default)]
     pub states_checked: u64,
+    /// Motions checked by the search and its certification.
     #[serde(default)]
     pub motions_checked: u64,
+    /// Nodes of the search's tree(s) or roadmap.
     #[serde(default)]
     pub graph_size: usize,
+    /// Configuration distance along the path (solved runs).
     #[serde(default)]
     pub path_length: Option<f64>,
+    /// The energy integrated along the path over configuration distance (solved runs).
     #[serde(default)]
     pub energy: Option<f64>,
     /// The search's path before post-processing.

@@ -15,8 +15,7 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use super::{Obstacle, ObstacleKind};
 use crate::geometry::{
-    Point, box_gap_sq, convex_contains, is_convex, point_segment_distance_sq,
-    segment_segment_distance_sq, segments_touch,
+    Point, cross, point_segment_distance_sq, segment_segment_distance_sq, segments_touch,
 };
 
 /// Most boundary edges per leaf of a large polygon. A run of edges takes the next one
@@ -53,6 +52,7 @@ enum Shape {
 pub struct Leaf {
     /// The obstacle's index in the scene file's list.
     pub obstacle: usize,
+    /// The leaf's bounding box.
     pub aabb: Aabb,
     shape: Shape,
 }
@@ -153,6 +153,7 @@ impl ObstacleIndex {
         }
     }
 
+    /// The leaf at `leaf`.
     pub fn leaf(&self, leaf: usize) -> &Leaf {
         &self.leaves[leaf]
     }
@@ -205,6 +206,28 @@ impl ObstacleIndex {
         }
         crossings
     }
+}
+
+/// Squared Euclidean distance between the box `[mins, maxs]` and `b` (0 when they overlap):
+/// no point of one is nearer the other. Squared, as the hot loop only compares it.
+#[inline]
+pub fn box_gap_sq(mins: &Point, maxs: &Point, b: &Aabb) -> f64 {
+    let dx = (mins.x - b.maxs.x).max(b.mins.x - maxs.x).max(0.0);
+    let dy = (mins.y - b.maxs.y).max(b.mins.y - maxs.y).max(0.0);
+    dx * dx + dy * dy
+}
+
+/// Counter-clockwise `v` turns left (or goes straight) at every vertex.
+fn is_convex(v: &[Point]) -> bool {
+    let n = v.len();
+    (0..n).all(|i| cross(v[(i + 1) % n] - v[i], v[(i + 2) % n] - v[(i + 1) % n]) >= 0.0)
+}
+
+/// Whether `p` lies in the counter-clockwise convex polygon `v` (boundary included).
+#[inline]
+pub fn convex_contains(v: &[Point], p: &Point) -> bool {
+    let n = v.len();
+    (0..n).all(|i| cross(v[(i + 1) % n] - v[i], p - v[i]) >= 0.0)
 }
 
 impl Leaf {

@@ -1,0 +1,10 @@
+//! Everything beamplan writes: Rerun recordings ([`recording`]), SVG pictures ([`svg`]),
+//! path files ([`path_file`]), and the staging that writes them atomically
+//! ([`staging`]).
+
+pub mod path_file;
+pub mod recording;
+pub mod staging;
+pub mod svg;
+
+pub use staging::{Outputs, check_writable, write_atomically};
