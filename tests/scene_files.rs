@@ -241,6 +241,44 @@ fn bad_obstacles_are_typed_errors() {
     assert!(matches!(e, SceneError::Syntax { .. }), "{e}");
 }
 
+/// Issue 25: a polygon whose long edges lie at every angle (a zigzag star) loaded in
+/// quadratic time. It loads (the timing is the unit test's count of the sweep's work),
+/// and the same star with one spike bent across its neighbours is refused, naming two
+/// edges of that spike's neighbourhood.
+#[test]
+fn a_zigzag_star_polygon_loads_and_one_bent_across_its_neighbours_is_refused() {
+    let n = 30_000;
+    let vertex = |i: usize, r: f64| {
+        let a = std::f64::consts::TAU * i as f64 / n as f64;
+        [2.0 + 0.3 * r * a.cos(), 1.5 + 0.3 * r * a.sin()]
+    };
+    let mut star: Vec<[f64; 2]> = (0..n)
+        .map(|i| vertex(i, if i % 2 == 0 { 0.8 } else { 1.1 }))
+        .collect();
+    let scene_with = |v: &[[f64; 2]]| {
+        let points: Vec<String> = v.iter().map(|[x, y]| format!("[{x:?}, {y:?}]")).collect();
+        let polygon = format!("polygon = [{}]", points.join(", "));
+        VALID.replacen(
+            "circle = { center = [2.0, 1.5], radius = 0.3 }",
+            &polygon,
+            1,
+        )
+    };
+    let scene = parse(&scene_with(&star)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scene.problem.obstacles.len(), 1);
+    let mut checker = scene.state_checker();
+    checker.check_state(&scene.start).unwrap();
+    let k = n / 3;
+    star[k] = vertex(k + 2, 1.1);
+    let e = parse(&scene_with(&star)).unwrap_err();
+    match assert_invalid(&e, "obstacles[0].polygon", 11) {
+        &BadValue::Polygon(PolygonFault::SelfIntersecting(i, j)) => {
+            assert!(i < j && k - 2 <= i && j <= k + 3, "{e}")
+        }
+        other => panic!("{other}"),
+    }
+}
+
 #[test]
 fn a_missing_file_names_the_path() {
     let e = Scene::load(Path::new("scenes/no-such-scene.toml")).unwrap_err();

@@ -19,6 +19,7 @@ mod index;
 mod motion;
 mod obstacle;
 mod recheck;
+mod simplicity;
 
 pub use index::{EDGES_PER_LEAF, Leaf, ObstacleIndex, convex_contains};
 pub use motion::{Certificate, CertifiedMotion, DiscreteMotion, MotionValidator, Uncertified};

@@ -1,9 +1,7 @@
 //! Obstacles, and the check that a polygon is simple.
 
-use parry2d_f64::bounding_volume::Aabb;
-use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
-
-use crate::geometry::{Point, cross, segments_touch, signed_area};
+use super::simplicity::intersecting_edges;
+use crate::geometry::{Point, signed_area};
 
 /// An obstacle's shape.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,11 +93,13 @@ impl Obstacle {
 }
 
 /// A usable polygon has at least 3 vertices, an area, and no edge meeting another except
-/// its neighbours at their shared vertex. `O(n log n)` for `n` vertices (edges are paired
-/// only when their boxes overlap).
+/// its neighbours at their shared vertex (nor folding back along them). `O(n log n)` for
+/// `n` vertices of any shape ([`intersecting_edges`], a sweep line).
 ///
 /// # Errors
-/// The first [`PolygonFault`] found.
+/// [`PolygonFault::TooFewVertices`], [`PolygonFault::Degenerate`] (no area, or a repeated
+/// consecutive vertex), or [`PolygonFault::SelfIntersecting`] with a pair of edges that
+/// meet.
 pub fn check_simple_polygon(v: &[Point]) -> Result<(), PolygonFault> {
     let n = v.len();
     if n < 3 {
@@ -113,39 +113,7 @@ pub fn check_simple_polygon(v: &[Point]) -> Result<(), PolygonFault> {
     if signed_area(v).abs() <= 1e-12 * scale * scale || (0..n).any(|i| v[i] == v[(i + 1) % n]) {
         return Err(PolygonFault::Degenerate);
     }
-    let edge = |i: usize| (&v[i], &v[(i + 1) % n]);
-    let boxes: Vec<Aabb> = (0..n)
-        .map(|i| {
-            let (a, b) = edge(i);
-            Aabb::new(a.inf(b), a.sup(b))
-        })
-        .collect();
-    let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
-    let mut first: Option<(usize, usize)> = None;
-    for (i, edge_box) in boxes.iter().enumerate() {
-        // Every pair from here on comes after the one found.
-        if first.is_some_and(|(f, _)| f < i) {
-            break;
-        }
-        for j in bvh.intersect_aabb(edge_box).map(|j| j as usize) {
-            if j <= i || first.is_some_and(|f| (i, j) >= f) {
-                continue;
-            }
-            let ((a, b), (c, d)) = (edge(i), edge(j));
-            let meets = if j == i + 1 {
-                // Neighbours share a vertex; they may not fold back along each other.
-                cross(a - b, d - b) == 0.0 && (a - b).dot(&(d - b)) > 0.0
-            } else if i == 0 && j == n - 1 {
-                cross(b - a, c - a) == 0.0 && (b - a).dot(&(c - a)) > 0.0
-            } else {
-                segments_touch(a, b, c, d)
-            };
-            if meets {
-                first = Some((i, j));
-            }
-        }
-    }
-    match first {
+    match intersecting_edges(v) {
         Some((i, j)) => Err(PolygonFault::SelfIntersecting(i, j)),
         None => Ok(()),
     }
