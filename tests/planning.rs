@@ -370,3 +370,42 @@ fn the_objective_integrates_the_energy_along_the_path() {
     let length = objective.with_kind(ObjectiveKind::PathLength);
     assert_eq!(length.path_cost(&[a, b, a]), 2.0 * space.distance(&a, &b));
 }
+
+/// Issue 25: a lazy run whose post-processing the time limit cut short answered with a
+/// path but no certified margin (`certified_margin: null`), though its every motion had
+/// been certified. Whatever the limit cuts, a solved lazy answer is certified: it carries
+/// a positive margin and passes the recheck.
+#[test]
+fn lazy_answers_are_certified_even_when_the_time_limit_cuts_the_work_short() {
+    let mut solved = 0;
+    for (name, lower_energy) in [("parallel-grippers", true), ("hook-peg", false)] {
+        let scene = shipped_named(name);
+        for limit in [0.02, 0.05, 0.1, 0.2, 0.4, 0.8, 1.6, 30.0] {
+            let planned = scene
+                .plan(
+                    &PlanRequest {
+                        time_limit: limit,
+                        lower_energy,
+                        motion_check: MotionCheck::Lazy,
+                        ..scene.request()
+                    },
+                    None,
+                )
+                .unwrap();
+            if !planned.solved() {
+                assert_eq!(planned.plan.outcome, Outcome::Unsolved(Stop::Deadline));
+                continue;
+            }
+            solved += 1;
+            let margin = planned.certified_margin;
+            assert!(
+                margin.is_some_and(|m| m > 0.0),
+                "{name} at {limit} s: margin {margin:?} (cut short: {})",
+                planned.cut_short
+            );
+            recheck(&scene, &planned.path).unwrap_or_else(|e| panic!("{name} {limit}: {e}"));
+        }
+    }
+    // The unhurried runs solve, at least.
+    assert!(solved >= 2);
+}

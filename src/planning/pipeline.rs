@@ -164,8 +164,10 @@ pub fn plan<M: ShapeModel>(
     })
 }
 
-/// The least margin certified along `path`'s motions (none when the deadline cuts that
-/// short).
+/// The least margin certified along `path`'s motions. Every motion of the path was
+/// certified when it was accepted; when the deadline stops certifying them again, the
+/// least margin of every motion the run certified bounds it from below (the run then says
+/// it was cut short).
 fn least_margin<M: ShapeModel>(
     checker: &mut Checker<'_, M, CertifiedMotion>,
     path: &[Config],
@@ -175,6 +177,7 @@ fn least_margin<M: ShapeModel>(
         .collect::<Result<Vec<f64>, _>>()
         .ok()
         .map(|margins| margins.into_iter().fold(f64::INFINITY, f64::min))
+        .or_else(|| checker.motions.least_certified())
 }
 
 /// The parts of one run that every motion check shares.
@@ -304,12 +307,10 @@ impl<'a, M: ShapeModel> Run<'a, M> {
         let objective = self.objective();
         if solved {
             let completed = self.post_process(checker, &objective, &mut path);
-            // A motion check that gave up at the deadline answered "invalid": the result
-            // may differ from an unhurried run's.
-            cut_short |= !completed || checker.motions.gave_up();
-            // Every motion was certified when it was accepted; certifying them again gives
-            // the least margin.
             certified_margin = margin(checker, &path);
+            // A motion check that gave up at the deadline answered "invalid" (or left the
+            // margin a bound): the result may differ from an unhurried run's.
+            cut_short |= !completed || checker.motions.gave_up();
         }
         Planned {
             length: objective

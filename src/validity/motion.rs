@@ -416,6 +416,8 @@ pub struct CertifiedMotion {
     /// The discrete check that comes first (it rejects most invalid motions in a few
     /// states), with the space, resolution and deadline.
     discrete: DiscreteMotion,
+    /// The least margin of every motion certified so far.
+    least: f64,
 }
 
 impl CertifiedMotion {
@@ -424,7 +426,15 @@ impl CertifiedMotion {
     pub fn new(space: ConfigSpace, resolution: f64) -> CertifiedMotion {
         CertifiedMotion {
             discrete: DiscreteMotion::new(space, resolution),
+            least: f64::INFINITY,
         }
+    }
+
+    /// The least margin of every motion this validator has certified (`None` before the
+    /// first): a lower bound of the least margin along any path made of such motions or
+    /// parts of them, known without certifying them again.
+    pub fn least_certified(&self) -> Option<f64> {
+        self.least.is_finite().then_some(self.least)
     }
 
     /// The same validator, giving up past `deadline` (a motion given up is uncertified).
@@ -562,6 +572,7 @@ impl CertifiedMotion {
             // A hair under the margin, so that the clearance stays strictly above.
             let allowed = margin * (1.0 - 1e-9);
             if rest <= allowed {
+                self.least = self.least.min(least);
                 return Ok(Certificate {
                     margin: least,
                     states: states.counts.states - before,
