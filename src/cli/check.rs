@@ -8,7 +8,6 @@ use super::CliError;
 use crate::model::{Held, ShapeModel, branch_name};
 use crate::scene::Scene;
 use crate::space::Config;
-use crate::validity::ObstacleKind;
 
 #[derive(Debug, Args)]
 pub struct CheckArgs {
@@ -135,26 +134,12 @@ fn describe(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
     }
     writeln!(out, "obstacles: {}", scene.problem.obstacles.len())?;
     for obstacle in &scene.problem.obstacles {
-        let what = match &obstacle.kind {
-            ObstacleKind::Circle { center, radius } => {
-                format!("circle at ({}, {}), radius {radius}", center.x, center.y)
-            }
-            ObstacleKind::Rectangle {
-                center,
-                half_extents,
-                angle,
-            } => format!(
-                "rectangle at ({}, {}), half extents {} x {}, angle {angle}",
-                center.x, center.y, half_extents[0], half_extents[1]
-            ),
-            ObstacleKind::Polygon { vertices } => format!("polygon of {} vertices", vertices.len()),
-        };
         let contact = if obstacle.contact {
             ", contact peg (the object may rest on it)"
         } else {
             ""
         };
-        writeln!(out, "  [{}] {what}{contact}", obstacle.index)?;
+        writeln!(out, "  [{}] {}{contact}", obstacle.index, obstacle.kind)?;
     }
     let p = &scene.planner;
     writeln!(

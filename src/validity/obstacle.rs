@@ -29,6 +29,29 @@ pub enum ObstacleKind {
     },
 }
 
+/// What `beamplan check` says of the obstacle.
+impl std::fmt::Display for ObstacleKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ObstacleKind::Circle { center, radius } => {
+                write!(f, "circle at ({}, {}), radius {radius}", center.x, center.y)
+            }
+            ObstacleKind::Rectangle {
+                center,
+                half_extents,
+                angle,
+            } => write!(
+                f,
+                "rectangle at ({}, {}), half extents {} x {}, angle {angle}",
+                center.x, center.y, half_extents[0], half_extents[1]
+            ),
+            ObstacleKind::Polygon { vertices } => {
+                write!(f, "polygon of {} vertices", vertices.len())
+            }
+        }
+    }
+}
+
 /// Why a polygon is not a usable obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
 pub enum PolygonFault {
