@@ -3,7 +3,7 @@
 use elastica::cantilever::{
     bisshopp_drucker_from_angle, paper_error, prb_from_angle, prb_from_load,
 };
-use elastica::{AnalyticBeam, BeamModel, SlopeConvention, free_end};
+use elastica::{BeamModel, NullSpaceBeam, SlopeConvention, free_end};
 use nalgebra::Point2;
 
 fn main() {
@@ -39,7 +39,7 @@ fn main() {
         let el = free_end(1.0, d, phi, 64).unwrap();
         let el_err = (el.tip() - exact.tip).norm();
         let beam = |m, c: SlopeConvention| {
-            let b = AnalyticBeam::inextensible(m, 1.0, d, c.slope(phi)).unwrap();
+            let b = NullSpaceBeam::inextensible(m, 1.0, d, c.slope(phi)).unwrap();
             Point2::new(b.span(), d)
         };
         let models = [

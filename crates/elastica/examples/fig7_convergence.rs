@@ -2,10 +2,10 @@
 //! the held elastica as the node count grows. `cargo run --release --example fig7_convergence`
 use std::f64::consts::FRAC_PI_3;
 
-use elastica::{AnalyticBeam, BeamModel, DiscreteEnds, analytic_held, discrete_refinement, held};
+use elastica::{BeamModel, DiscreteEnds, NullSpaceBeam, analytic_held, discrete_refinement, held};
 use nalgebra::Point2;
 
-fn seed_angles(beam: &AnalyticBeam, nodes: usize) -> Vec<f64> {
+fn seed_angles(beam: &NullSpaceBeam, nodes: usize) -> Vec<f64> {
     let pts = beam.points_by_arc_length(nodes).expect("points");
     pts.windows(2)
         .map(|w| (w[1].y - w[0].y).atan2(w[1].x - w[0].x))
@@ -27,7 +27,7 @@ fn main() {
         for (line, x, y) in [("A", 0.88, 0.4), ("B", 0.67, 0.7)] {
             let (exact, seed_kind) = held(1.0, x, y, phi, 2).expect("held elastica");
             let ce = exact.curvature_energy();
-            let eq18 = AnalyticBeam::new(BeamModel::KohLiu, x, y, phi.tan(), 0.0).unwrap();
+            let eq18 = NullSpaceBeam::new(BeamModel::KohLiu, x, y, phi.tan(), 0.0).unwrap();
             let ah = analytic_held(1.0, x, y, phi);
             println!(
                 "== line {line}, {conv}: held elastica CE = {ce:.6} (stable: {}, seed {:?}); Eq. 18 (span {x}) CE = {:.6}, arc {:.6}; analytic held: {}",

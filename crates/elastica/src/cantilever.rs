@@ -89,18 +89,14 @@ pub fn bisshopp_drucker(alpha2: f64) -> Result<CantileverTip, ElasticaError> {
     let f = |psi: f64| -> Result<f64, ElasticaError> {
         Ok(bisshopp_drucker_from_angle(psi)?.alpha2.sqrt() - target)
     };
-    let (mut lo, mut hi) = (0.0, std::f64::consts::FRAC_PI_2 * (1.0 - 1e-15));
-    for _ in 0..64 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            break;
-        }
-        if f(mid)? < 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
+    let (lo, hi) = beam::root::bisect(
+        |psi| {
+            let residual = f(psi)?;
+            Ok::<_, ElasticaError>(residual >= 0.0 || residual.is_nan())
+        },
+        (0.0, std::f64::consts::FRAC_PI_2 * (1.0 - 1e-15)),
+        64,
+    )?;
     bisshopp_drucker_from_angle(0.5 * (lo + hi))
 }
 
@@ -141,16 +137,17 @@ pub fn prb_from_load(alpha2: f64) -> Result<CantileverTip, ElasticaError> {
             accepted: "a load alpha^2 >= 0",
         });
     }
-    let mut theta: f64 = (alpha2 / PRB_K_THETA).min(1.0);
-    for _ in 0..100 {
-        let g = PRB_K_THETA * theta - alpha2 * theta.cos();
-        let dg = PRB_K_THETA + alpha2 * theta.sin();
-        let step = g / dg;
-        theta -= step;
-        if step.abs() < 1e-16 {
-            break;
-        }
-    }
+    let theta = beam::root::newton(
+        |theta| {
+            let g = PRB_K_THETA * theta - alpha2 * theta.cos();
+            let dg = PRB_K_THETA + alpha2 * theta.sin();
+            g / dg
+        },
+        (alpha2 / PRB_K_THETA).min(1.0),
+        |step, _| step.abs() < 1e-16,
+        100,
+    )
+    .x;
     Ok(prb_tip(theta, alpha2))
 }
 

@@ -164,3 +164,52 @@ pub(crate) fn check_samples(samples: usize) -> Result<usize, ElasticaError> {
         Ok(samples)
     }
 }
+
+/// The analytic beams' errors (the `beam` crate's) in this crate's terms.
+impl From<beam::BeamError> for ElasticaError {
+    fn from(e: beam::BeamError) -> ElasticaError {
+        use beam::BeamError as B;
+        match e {
+            B::NonFinite { name, value } => ElasticaError::NonFinite { name, value },
+            B::NonPositiveLength(length) => ElasticaError::NonPositiveLength(length),
+            B::SlopeOutOfRange { phi } => ElasticaError::Domain {
+                name: "end angle",
+                value: phi,
+                accepted: "|atan(slope)| < pi/2: a graph has a finite end slope",
+            },
+            B::DeflectionUnreachable { delta, length } => {
+                ElasticaError::DeflectionUnreachable { delta, length }
+            }
+            B::OutOfScale { size } => ElasticaError::OutOfRange {
+                name: "size",
+                value: size,
+                accepted: "lengths, deflections and L tan(phi) between 1e-100 and 1e100",
+            },
+            B::TooFewSamples(samples) => ElasticaError::TooFewSamples(samples),
+            B::SpanSolveFailed {
+                iterations,
+                residual,
+                ..
+            } => ElasticaError::NotConverged {
+                problem: "analytic beam span",
+                residual,
+                iterations,
+            },
+            B::DegeneratePolyline { index } => ElasticaError::Domain {
+                name: "polyline point",
+                value: index as f64,
+                accepted: "distinct consecutive points",
+            },
+            B::SpanOutOfRange { span } => ElasticaError::Domain {
+                name: "span",
+                value: span,
+                accepted: "a finite span between 1e-100 and 1e100",
+            },
+            B::NullSpaceOfCubic { lambda } => ElasticaError::Domain {
+                name: "lambda",
+                value: lambda,
+                accepted: "0 for the cubic (it has no null-space term)",
+            },
+        }
+    }
+}

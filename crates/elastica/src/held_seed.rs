@@ -4,13 +4,12 @@
 
 use std::sync::LazyLock;
 
+use beam::{BeamModel, NullSpaceBeam, quadrature, root};
 use nalgebra::{Matrix3, Vector3};
 
-use crate::beam::{AnalyticBeam, BeamModel, basis};
 use crate::error::{ElasticaError, check_length, finite};
-use crate::quadrature;
 
-/// The analytic held beam: [`AnalyticBeam`] (Koh-Liu) of span `span` through
+/// The analytic held beam: a [`NullSpaceBeam`] (Koh-Liu) of span `span` through
 /// `(span, delta)` with end slope `tan(phi)` and the `lambda` whose arc length is
 /// `length`.
 ///
@@ -33,7 +32,7 @@ pub fn analytic_held(
     span: f64,
     delta: f64,
     phi: f64,
-) -> Result<AnalyticBeam, ElasticaError> {
+) -> Result<NullSpaceBeam, ElasticaError> {
     solve_lambda(length, span, delta, phi, None, HeldBranch::LeastEnergy)
 }
 
@@ -66,11 +65,11 @@ static TABLES: LazyLock<Vec<Table>> = LazyLock::new(|| {
         .map(|level| {
             let mut rows = Vec::new();
             quadrature::for_each_node(0.0, 1.0, 1 << level, |u, w| {
-                let b = basis(BeamModel::KohLiu, u);
-                rows.push([
-                    u, w, b[0][0], b[0][1], b[0][2], b[1][0], b[1][1], b[1][2], b[2][0], b[2][1],
-                    b[2][2],
-                ]);
+                let b = BeamModel::KohLiu.basis(u);
+                let [f1, d1, dd1] = b.deflection;
+                let [f2, d2, dd2] = b.slope;
+                let [n, dn, ddn] = BeamModel::KohLiu.null_space(u);
+                rows.push([u, w, f1, d1, dd1, f2, d2, dd2, n, dn, ddn]);
             });
             Table { rows }
         })
@@ -81,9 +80,11 @@ static TABLES: LazyLock<Vec<Table>> = LazyLock::new(|| {
 const SEED_LEVEL: usize = 2;
 
 /// Finds `lambda` (see [`analytic_held`]); `level` forces a quadrature level, else it is
-/// chosen from the slope rate at the largest possible root, `|lambda| <= (length / span
-/// + |delta| / span + 0.37 |tan phi|) / 4` (from `integral |p| <= length / span` and
-/// `integral |w'| = 4`, `integral |f1'| = 1`, `integral |f2'| < 0.37`).
+/// chosen from the slope rate at the largest possible root,
+/// `|lambda| <= (length / span + |delta| / span + 0.37 |tan phi|) / 4` (from
+/// `integral |p| <= length / span` and `integral |w'| = 4`, `integral |f1'| = 1`,
+/// `integral |f2'| < 0.37`): two levels finer than the arc length's rule at that rate (a
+/// panel per 0.6 units of rate).
 fn solve_lambda(
     length: f64,
     span: f64,
@@ -91,7 +92,7 @@ fn solve_lambda(
     phi: f64,
     level: Option<usize>,
     branch: HeldBranch,
-) -> Result<AnalyticBeam, ElasticaError> {
+) -> Result<NullSpaceBeam, ElasticaError> {
     let length = check_length(length)?;
     finite("span", span)?;
     finite("delta", delta)?;
@@ -112,7 +113,7 @@ fn solve_lambda(
     let slope = phi.tan();
     let d = delta / span;
     let lambda_bound = (length / span + d.abs() + 0.37 * slope.abs()) / 4.0;
-    let probe = AnalyticBeam::new(BeamModel::KohLiu, span, delta, slope, lambda_bound)?;
+    let probe = NullSpaceBeam::new(BeamModel::KohLiu, span, delta, slope, lambda_bound)?;
     // Newton's stopping steps (minimiser, roots). Both iterations converge
     // quadratically, so after a step below 1e-10 the error is far below rounding: the
     // seed stops there, one iteration earlier than the library's analytic beam.
@@ -121,7 +122,8 @@ fn solve_lambda(
     } else {
         [1e-15, 1e-14]
     };
-    let level = level.unwrap_or_else(|| (2 * probe.panels()).trailing_zeros().min(9) as usize);
+    let level =
+        level.unwrap_or_else(|| (quadrature::arc_length_level(probe.slope_rate()) + 2).min(9));
     let table = &TABLES[level];
     // The arc length and its first two derivatives in lambda; each caller sums only
     // what it uses (the same expressions, so the same bits as one joint sum).
@@ -144,20 +146,18 @@ fn solve_lambda(
         (span * l, span * dl, span * ddl)
     };
     // Minimiser of the convex l(lambda): Newton on l'(lambda), l'' > 0.
-    let mut lam = 0.0;
     let mut curvature = f64::NAN;
-    for _ in 0..100 {
-        let (_, d1, d2) = arc(lam, [false, true, true]);
-        curvature = d2;
-        let step = d1 / d2;
-        if !step.is_finite() {
-            break;
-        }
-        lam -= step;
-        if step.abs() <= stop[0] * (1.0 + lam.abs()) {
-            break;
-        }
-    }
+    let lam = root::newton(
+        |lam| {
+            let (_, d1, d2) = arc(lam, [false, true, true]);
+            curvature = d2;
+            d1 / d2
+        },
+        0.0,
+        |step, lam| step.abs() <= stop[0] * (1.0 + lam.abs()),
+        100,
+    )
+    .x;
     let (l_min, _, _) = arc(lam, [true, false, false]);
     if l_min.is_nan() || l_min > length {
         return Err(ElasticaError::NoAnalyticHeld {
@@ -181,30 +181,26 @@ fn solve_lambda(
     // Newton on a convex function from inside a root jumps past it, then is monotone.
     let model = (2.0 * (length - l_min) / curvature).sqrt();
     for &(k, sign) in sides {
-        let mut x = if model.is_finite() {
+        let x = if model.is_finite() {
             lam + sign * model.max(1e-3 * (1.0 + lam.abs()))
         } else {
             lam + sign * 2.0 * lambda_bound.max(lam.abs())
         };
-        let mut converged = false;
-        for _ in 0..200 {
-            let (l, d1, _) = arc(x, [true, true, false]);
-            let step = (l - length) / d1;
-            if !step.is_finite() {
-                break;
-            }
-            x -= step;
-            if step.abs() <= stop[1] * (1.0 + x.abs()) {
-                converged = true;
-                break;
-            }
-        }
-        if !converged {
+        let solved = root::newton(
+            |x| {
+                let (l, d1, _) = arc(x, [true, true, false]);
+                (l - length) / d1
+            },
+            x,
+            |step, x| step.abs() <= stop[1] * (1.0 + x.abs()),
+            200,
+        );
+        if !solved.converged {
             return Err(ElasticaError::NoAnalyticHeld {
                 reason: format!("the arc-length root for lambda did not converge (span {span})"),
             });
         }
-        roots[k] = x;
+        roots[k] = solved.x;
     }
     // With tan(phi) = 0 the family is symmetric (l(lambda) = l(-lambda)) and the roots
     // are +-lambda up to rounding: the tie goes to the positive root, deterministically
@@ -222,7 +218,13 @@ fn solve_lambda(
     } else {
         roots[1]
     };
-    AnalyticBeam::new(BeamModel::KohLiu, span, delta, slope, lambda)
+    Ok(NullSpaceBeam::new(
+        BeamModel::KohLiu,
+        span,
+        delta,
+        slope,
+        lambda,
+    )?)
 }
 
 /// The analytic held beam on the seed's coarse rule and its fitted wrench.
@@ -243,7 +245,7 @@ pub(crate) fn seed_wrench(
 /// curvature is affine in its position, `kappa = a1 + a3 x - a2 y` (differentiate the
 /// moment balance), so the least-squares fit of `(a1, a2, a3)` over the curve (weights
 /// `ds`) is exact for an elastica and a seed otherwise. Lengths are scaled by `length`.
-pub(crate) fn fit_wrench(beam: &AnalyticBeam, length: f64, level: usize) -> Option<[f64; 3]> {
+pub(crate) fn fit_wrench(beam: &NullSpaceBeam, length: f64, level: usize) -> Option<[f64; 3]> {
     let mut m = Matrix3::zeros();
     let mut rhs = Vector3::zeros();
     let (l, d, s, lam) = (

@@ -8,13 +8,14 @@
 //!
 //! Entry points: [`free_end`], [`held`] (and [`held_checked`], [`held_from_seed`],
 //! [`analytic_held_seed`]), [`Elastica::stability`], [`Elastica::loads`], [`cubic_loads`],
-//! [`analytic_held`], [`AnalyticBeam`], the elliptic integrals in [`elliptic`], the closed
-//! forms in [`cantilever`], [`discrete_refinement`], and the motion bounds
-//! [`displacement_bound`] and [`held_displacement_bound`].
+//! [`analytic_held`] (a [`NullSpaceBeam`] of the `beam` crate, whose types are re-exported
+//! here), the elliptic integrals in [`elliptic`], the closed forms in [`cantilever`],
+//! [`discrete_refinement`], and the motion bounds [`displacement_bound`] and
+//! [`held_displacement_bound`]. The analytic beams, their quadrature and the
+//! one-dimensional root finders are the `beam` crate's.
 
 #![warn(missing_docs)]
 
-mod beam;
 mod discrete;
 mod error;
 mod free_end;
@@ -23,12 +24,11 @@ mod held_seed;
 mod loads;
 mod motion;
 mod newton;
-mod quadrature;
 mod shape;
 mod stability;
 mod taylor;
 
-pub use beam::{AnalyticBeam, BeamModel, SlopeConvention};
+pub use beam::{BeamModel, NullSpaceBeam, SlopeConvention};
 pub use discrete::{DiscreteCurve, DiscreteEnds, discrete_refinement};
 pub use error::ElasticaError;
 pub use free_end::{free_end, free_end_from_loads};

@@ -13,6 +13,8 @@
 //! (held), both positive, so: stable (a strict local minimum) iff `D(s) > 0` on `(0, 1]`;
 //! unstable iff `D` vanishes in `(0, 1)`; `D(1) = 0` is the fold between the two.
 
+use std::convert::Infallible;
+
 use crate::error::ElasticaError;
 use crate::newton::det;
 use crate::shape::{Elastica, Variant};
@@ -121,15 +123,11 @@ fn scan<const M: usize>(rec: &FullRecorder<M>) -> (Option<f64>, f64) {
         for (q, &d) in (1..=SCAN).zip(&ds) {
             let t = h * q as f64 / SCAN as f64;
             if d.is_nan() || d <= 0.0 {
-                let mut hi = t;
-                for _ in 0..60 {
-                    let mid = 0.5 * (lo + hi);
-                    if determinant(var, mid) <= 0.0 {
-                        hi = mid;
-                    } else {
-                        lo = mid;
-                    }
-                }
+                let Ok((_, hi)) = beam::root::bisect(
+                    |mid| Ok::<_, Infallible>(determinant(var, mid) <= 0.0),
+                    (lo, t),
+                    60,
+                );
                 return (Some(s0 + hi), d);
             }
             lo = t;

@@ -7,7 +7,7 @@ use elastica::cantilever::{
 use elastica::elliptic::{
     carlson_rd, carlson_rf, elliptic_e, elliptic_e_incomplete, elliptic_f, elliptic_k,
 };
-use elastica::{AnalyticBeam, BeamModel, ElasticaError, cubic_loads, free_end};
+use elastica::{BeamModel, NullSpaceBeam, cubic_loads, free_end};
 use nalgebra::Point2;
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -198,7 +198,7 @@ fn pseudo_rigid_body() {
 #[test]
 fn analytic_beams_meet_their_end_conditions() {
     for model in [BeamModel::KohLiu, BeamModel::Cubic] {
-        let b = AnalyticBeam::new(model, 0.9, 0.2, -0.4, 0.0).unwrap();
+        let b = NullSpaceBeam::new(model, 0.9, 0.2, -0.4, 0.0).unwrap();
         let [v0, s0, _] = b.derivatives(0.0);
         let [v1, s1, _] = b.derivatives(0.9);
         assert!(
@@ -207,13 +207,13 @@ fn analytic_beams_meet_their_end_conditions() {
                 && (v1 - 0.2).abs() < 1e-14
                 && (s1 + 0.4).abs() < 1e-14
         );
-        let i = AnalyticBeam::inextensible(model, 1.0, 0.3, 0.5).unwrap();
+        let i = NullSpaceBeam::inextensible(model, 1.0, 0.3, 0.5).unwrap();
         assert!((i.arc_length() - 1.0).abs() < 1e-13);
         let pts = i.points_by_arc_length(11).unwrap();
         assert_eq!(pts[10], Point2::new(i.span(), 0.3));
     }
     // The paper's Eq. 18 with its printed end condition (ERRATA item 6): 0.6915.
-    let a = AnalyticBeam::new(
+    let a = NullSpaceBeam::new(
         BeamModel::KohLiu,
         0.88,
         0.4,
@@ -223,10 +223,10 @@ fn analytic_beams_meet_their_end_conditions() {
     .unwrap();
     assert!((a.curvature_energy() - 0.6915).abs() < 5e-5);
     assert!(matches!(
-        AnalyticBeam::new(BeamModel::Cubic, 1.0, 0.1, 0.1, 0.2),
-        Err(ElasticaError::Domain { .. })
+        NullSpaceBeam::new(BeamModel::Cubic, 1.0, 0.1, 0.1, 0.2),
+        Err(beam::BeamError::NullSpaceOfCubic { .. })
     ));
-    assert!(AnalyticBeam::inextensible(BeamModel::Cubic, 1.0, 1.0, 0.0).is_err());
+    assert!(NullSpaceBeam::inextensible(BeamModel::Cubic, 1.0, 1.0, 0.0).is_err());
 }
 
 #[test]

@@ -1,10 +1,10 @@
 //! The paper's refinement (Eqs. 36-37) converging to the held elastica.
 use elastica::{
-    AnalyticBeam, DiscreteEnds, ElasticaError, analytic_held, discrete_refinement, held,
+    DiscreteEnds, ElasticaError, NullSpaceBeam, analytic_held, discrete_refinement, held,
 };
 use nalgebra::Point2;
 
-fn seed(beam: &AnalyticBeam, nodes: usize) -> Vec<f64> {
+fn seed(beam: &NullSpaceBeam, nodes: usize) -> Vec<f64> {
     let p = beam.points_by_arc_length(nodes).unwrap();
     p.windows(2)
         .map(|w| (w[1].y - w[0].y).atan2(w[1].x - w[0].x))

@@ -3,7 +3,7 @@
 mod common;
 
 use common::{Rng, max_distance, moment_residual};
-use elastica::{AnalyticBeam, BeamModel, ElasticaError, free_end};
+use elastica::{BeamModel, ElasticaError, NullSpaceBeam, free_end};
 use proptest::prelude::*;
 
 fn check_shape(length: f64, delta: f64, phi: f64, samples: usize) -> elastica::Elastica {
@@ -166,7 +166,7 @@ fn small_deflections_agree_with_the_cubic_to_second_order() {
     let diff = |eps: f64| {
         let (d, p) = (0.3 * eps, 0.5 * eps);
         let e = free_end(1.0, d, p, 101).unwrap();
-        let cubic = AnalyticBeam::inextensible(BeamModel::Cubic, 1.0, d, p.tan()).unwrap();
+        let cubic = NullSpaceBeam::inextensible(BeamModel::Cubic, 1.0, d, p.tan()).unwrap();
         max_distance(e.points(), &cubic.points_by_arc_length(101).unwrap())
     };
     let mut previous = diff(0.4);
