@@ -2,6 +2,9 @@
 
 use thiserror::Error;
 
+/// Most sample points a [`Sampler`](crate::Sampler) takes (2^24).
+pub const MAX_SAMPLES: usize = 1 << 24;
+
 /// Why a contact shape could not be computed. Every variant names the offending value
 /// and says what would be accepted.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -117,7 +120,7 @@ pub enum ContactError {
     #[error("samples = {0} is too few: a curve needs at least 2 sample points")]
     TooFewSamples(usize),
     /// More sample points than the sampler accepts.
-    #[error("samples = {0} is too many: at most {max} sample points", max = crate::sampler::MAX_SAMPLES)]
+    #[error("samples = {0} is too many: at most {max} sample points", max = MAX_SAMPLES)]
     TooManySamples(usize),
     /// A segment index past the last segment.
     #[error("segment {segment} does not exist: the shape has segments 0..={last}")]

@@ -34,9 +34,9 @@ mod trig;
 mod validate;
 
 pub use contact::{ContactReport, ObstacleSide, REACTION_TOLERANCE, SupportContact};
-pub use error::ContactError;
+pub use error::{ContactError, MAX_SAMPLES};
 pub use peg::{MAX_CORE_VERTICES, MIN_END_GAP, Peg, PegShape, rest_on_peg};
-pub use sampler::{MAX_SAMPLES, Sampler, Shape};
+pub use sampler::{Sampler, Shape};
 pub use supports::{
     Family, INEXTENSIBLE_SAFETY, MIN_RCOND, MIN_RELATIVE_GAP, SpeedBound, SupportedBeam,
     SupportedShape,

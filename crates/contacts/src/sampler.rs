@@ -6,10 +6,7 @@ use std::f64::consts::TAU;
 use nalgebra::Point2;
 
 use crate::curve::{Curve, sin_cos_tau};
-use crate::error::ContactError;
-
-/// Most sample points a [`Sampler`] takes (2^24).
-pub const MAX_SAMPLES: usize = 1 << 24;
+use crate::error::{ContactError, MAX_SAMPLES};
 
 /// What every contact shape provides (supported beams and surface contacts alike).
 pub trait Shape {
