@@ -11,8 +11,10 @@
 
 use std::f64::consts::TAU;
 
+use beam::quadrature::{self, NODES_PER_PANEL};
+
 use crate::store::Small;
-use crate::{quadrature, trig};
+use crate::trig;
 
 /// Knots stored inline (4 supports plus the two ends) before spilling to the heap.
 pub(crate) const INLINE_KNOTS: usize = 6;
@@ -20,6 +22,31 @@ pub(crate) const INLINE_KNOTS: usize = 6;
 pub(crate) type Knots = Small<f64, INLINE_KNOTS>;
 /// Segment polynomial storage.
 pub(crate) type Polys = Small<[f64; 4], { INLINE_KNOTS - 1 }>;
+
+/// Largest `panel width * max|w''|` (dimensionless) allowed per 16-node panel.
+///
+/// The integrands here (arc length, curvature energy) are smooth on each segment between
+/// supports but, for strongly bent shapes, have complex singularities near the real axis
+/// at a distance of about `1 / max|w''|` (w the dimensionless deflection): where the
+/// slope `w'` reaches `+-i`. A panel whose width times the segment's `max|w''|` stays
+/// below this keeps those singularities outside a Bernstein ellipse of parameter about
+/// 3.5, so the 16-node rule errs by about `3.5^-32`, below rounding.
+const RATE_PER_PANEL: f64 = 1.2;
+/// Most panels per segment (beyond this, slopes are near vertical and the graph
+/// description itself is breaking down).
+const MAX_PANELS: usize = 512;
+
+/// The number of panels for an interval of width `h` on which `|w''| <= rate`.
+fn panels(h: f64, rate: f64) -> usize {
+    let p = (h * rate / RATE_PER_PANEL).ceil();
+    if p.is_nan() || p <= 1.0 {
+        1
+    } else if p >= MAX_PANELS as f64 {
+        MAX_PANELS
+    } else {
+        p as usize
+    }
+}
 
 /// A piecewise curve `w(u)` on `[0, 1]` scaled by the span `L`.
 #[derive(Debug, Clone, PartialEq)]
@@ -166,8 +193,8 @@ impl Curve {
     #[inline]
     fn integrate_segment(&self, k: usize, f: impl Fn(f64, f64) -> f64) -> f64 {
         let (lo, hi) = (self.knots[k], self.knots[k + 1]);
-        let panels = quadrature::panels(hi - lo, self.w2_bound(k));
-        let (nodes, weights) = quadrature::rule();
+        let panels = panels(hi - lo, self.w2_bound(k));
+        let (nodes, weights) = quadrature::unit_rule();
         let [_, c1, c2, c3] = self.polys[k];
         let uk = self.knots[k];
         if !self.has_trig() {
@@ -186,7 +213,7 @@ impl Curve {
             return total;
         }
         let h = (hi - lo) / panels as f64;
-        let mut offsets = [(0.0, 0.0, 0.0, 0.0); quadrature::NODES / 2];
+        let mut offsets = [(0.0, 0.0, 0.0, 0.0); NODES_PER_PANEL / 2];
         for (i, o) in offsets.iter_mut().enumerate() {
             let d = h * (0.5 - nodes[i]);
             let (s, c) = trig::sin_cos(TAU * d);
@@ -287,5 +314,19 @@ impl Curve {
             best = best.max(grid + slack(k, h));
         }
         best
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn panels_follow_the_rate() {
+        assert_eq!(panels(1.0, 0.0), 1);
+        assert_eq!(panels(1.0, f64::NAN), 1);
+        assert_eq!(panels(1.0, f64::INFINITY), MAX_PANELS);
+        assert_eq!(panels(1.0, 2.5), 3);
+        assert_eq!(panels(0.5, 2.5), 2);
     }
 }

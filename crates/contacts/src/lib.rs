@@ -14,6 +14,9 @@
 //! * [`rest_on_peg`] rests the object on a round peg or a rounded convex block: one
 //!   support where the curve is tangent to its outline.
 //!
+//! The quadrature and the root finders are the `beam` crate's ([`root`] is its
+//! `beam::root`, re-exported).
+//!
 //! All inputs are validated; every failure is a [`ContactError`] saying what is wrong and
 //! what would be accepted. Nothing panics or returns NaN for any input.
 #![warn(missing_docs)]
@@ -23,10 +26,7 @@ mod curve;
 mod error;
 mod linalg;
 mod peg;
-mod quadrature;
-pub mod root;
 mod sampler;
-mod span;
 mod store;
 mod supports;
 mod surface;
@@ -45,3 +45,7 @@ pub use surface::{
     MAX_WRAP_ANGLE, MIN_FREE_RELATIVE, Surface, SurfaceBeam, SurfaceFamily, SurfaceShape,
 };
 pub use validate::{MAX_SCALE, MIN_SCALE};
+
+/// The `beam` crate's one-dimensional root finders (Brent, golden section, the model-based
+/// span search the inextensible contact models use, ...).
+pub use beam::root;

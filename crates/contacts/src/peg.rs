@@ -26,11 +26,11 @@
 //! bent toward the face enters it on both sides (it would lie along the face, a
 //! continuous contact this model does not have).
 
+use beam::root::brent;
 use nalgebra::{Point2, Vector2};
 
 use crate::contact::{ObstacleSide, SupportContact};
 use crate::error::ContactError;
-use crate::root::brent;
 use crate::sampler::Shape;
 use crate::supports::{Family, SupportedBeam, SupportedShape};
 use crate::validate::{finite, positive_in_scale};

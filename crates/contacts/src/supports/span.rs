@@ -1,12 +1,13 @@
 //! The inextensible span solve: `arc_length(L) = length` with the supports fixed in the
 //! local frame.
 
+use beam::root::{SpanFailure, solve_arc_span};
+
 use crate::error::ContactError;
-use crate::span::{self, SpanFailure};
 
 use super::{MIN_RELATIVE_GAP, Solved, SupportedBeam};
 
-/// Solves the span for `delta` and `slope = tan(phi)` by [`root::solve_span`].
+/// Solves the span for `delta` and `slope = tan(phi)` by [`solve_arc_span`].
 ///
 /// The least admissible span keeps the last support `MIN_RELATIVE_GAP * L` before the
 /// free end (with no supports: `|delta|`, where the arc length is at least `|delta|`) and
@@ -57,7 +58,7 @@ pub(super) fn solve_span(
         let chord = run.hypot(rise);
         (chain + chord, run / chord)
     };
-    let outcome = span::solve_span(length, (l_min, start), base, |span| {
+    let outcome = solve_arc_span(length, (l_min, start), base, |span| {
         match beam.solve_checked(span, delta, slope, false) {
             Ok(solved) => {
                 let r = solved.curve.arc_length() - length;

@@ -18,8 +18,8 @@ mod shape;
 
 use crate::contact::ObstacleSide;
 use crate::error::ContactError;
-use crate::span::{self, SpanFailure};
 use crate::validate::{check_end, positive_in_scale};
+use beam::root::{SpanFailure, solve_arc_span};
 
 pub use geometry::MAX_WRAP_ANGLE;
 pub use shape::SurfaceShape;
@@ -145,7 +145,7 @@ impl SurfaceBeam {
             // A graph's span may be shorter than its deflection (a steep curve): only the
             // scale bounds it below.
             let l_min = 1e-9 * self.length;
-            let outcome = span::solve_span(
+            let outcome = solve_arc_span(
                 self.length,
                 (l_min, self.length),
                 |l| (l, 1.0),

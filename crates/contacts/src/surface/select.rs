@@ -1,8 +1,9 @@
 //! Placing the tangent point `B`: least small-slope energy among the contact points that
 //! keep the object on the free side (canonical orientation, obstacle below).
 
+use beam::root;
+
 use crate::error::ContactError;
-use crate::root;
 
 use super::free::FreePart;
 use super::geometry::max_contact;
