@@ -5,15 +5,11 @@ use crate::crossing::Precision;
 use crate::curve::Curve;
 use crate::error::FitError;
 use crate::probe::{Eval, Probe};
-use crate::solve::solve_end_length;
+use crate::solve::{END_TOLERANCE, solve_end_length};
 use crate::walk::{Guess, walk};
 
 /// Largest accepted number of modules.
 pub const MAX_MODULES: usize = 100_000;
-
-/// Relative tolerance (times the curve's size: the largest of its arc length, `|P(0)|` and
-/// `|P(1)|`) within which joint N counts as on the free end.
-pub const END_TOLERANCE: f64 = 1e-12;
 
 /// How the module length is chosen.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]

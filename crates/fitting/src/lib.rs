@@ -39,8 +39,9 @@ pub use curve::Curve;
 pub use curves::{AnalyticBeam, BeamModel, CircularArc, Polyline};
 pub use error::{CurveError, FitError};
 pub use fit::{
-    Certification, END_TOLERANCE, EndError, Fit, FitOptions, MAX_MODULES, ModuleLength, Overrun,
-    Reach, fit_chain, fit_to_end, fit_with_module_length,
+    Certification, EndError, Fit, FitOptions, MAX_MODULES, ModuleLength, Overrun, Reach,
+    fit_chain, fit_to_end, fit_with_module_length,
 };
 pub use ik::{IkSolution, Target, beam_for_target, solve_ik};
 pub use limits::{JointLimit, LimitViolation};
+pub use solve::END_TOLERANCE;

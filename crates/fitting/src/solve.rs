@@ -17,9 +17,12 @@
 use crate::crossing::Precision;
 use crate::curve::Curve;
 use crate::error::FitError;
-use crate::fit::END_TOLERANCE;
 use crate::probe::{Eval, Probe};
 use crate::walk::{Guess, walk};
+
+/// Relative tolerance (times the curve's size: the largest of its arc length, `|P(0)|` and
+/// `|P(1)|`) within which joint N counts as on the free end.
+pub const END_TOLERANCE: f64 = 1e-12;
 
 /// Outer iterations before giving up (bisection alone reaches adjacent floats in ~60).
 const MAX_OUTER: usize = 200;
