@@ -5,7 +5,8 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use chainfit::{AnalyticBeam, BeamModel, Curve, Polyline, fit_to_end, fit_with_module_length};
+use beam::{Beam, BeamModel};
+use chainfit::{BeamCurve, Curve, Polyline, fit_to_end, fit_with_module_length};
 use nalgebra::Point2;
 
 const BATCH: usize = 5000;
@@ -64,7 +65,8 @@ fn report(name: &str, (median, min, max, cpu): (f64, f64, f64, f64)) {
 fn main() {
     let modules = 11;
     let (delta, phi) = (-0.2, -(2.0_f64).atan());
-    let beam = AnalyticBeam::new(BeamModel::KohLiu, 1.0, delta, phi).unwrap();
+    let object = Beam::new(BeamModel::KohLiu, 1.0, true).unwrap();
+    let beam = BeamCurve::new(object.shape(delta, phi).unwrap());
     let points: Vec<Point2<f64>> = (0..64).map(|i| beam.point(i as f64 / 63.0)).collect();
     let poly = Polyline::new(points.clone()).unwrap();
     let l_beam = fit_to_end(&beam, modules).unwrap().chain.module_length();
@@ -87,7 +89,7 @@ fn main() {
         report(
             "Koh-Liu beam, construct (arc length) + default l_m",
             time(|| {
-                let b = AnalyticBeam::new(BeamModel::KohLiu, 1.0, black_box(delta), phi).unwrap();
+                let b = BeamCurve::new(object.shape(black_box(delta), phi).unwrap());
                 black_box(fit_to_end(&b, modules).unwrap());
             }),
         );

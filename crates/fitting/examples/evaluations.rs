@@ -4,7 +4,8 @@
 
 use std::cell::Cell;
 
-use chainfit::{AnalyticBeam, BeamModel, Curve, Polyline, fit_to_end, fit_with_module_length};
+use beam::{Beam, BeamModel};
+use chainfit::{BeamCurve, Curve, Polyline, fit_to_end, fit_with_module_length};
 use nalgebra::{Point2, Vector2};
 
 /// A curve that counts its point/derivative evaluations.
@@ -55,7 +56,11 @@ fn count<C: Curve>(name: &str, curve: C, modules: usize) {
 }
 
 fn main() {
-    let beam = AnalyticBeam::new(BeamModel::KohLiu, 1.0, -0.2, -(2.0_f64).atan()).unwrap();
+    let shape = Beam::new(BeamModel::KohLiu, 1.0, true)
+        .unwrap()
+        .shape(-0.2, -(2.0_f64).atan())
+        .unwrap();
+    let beam = BeamCurve::new(shape);
     let points: Vec<Point2<f64>> = (0..64).map(|i| beam.point(i as f64 / 63.0)).collect();
     count("Koh-Liu Fig. 10(b) beam", beam, 11);
     count(

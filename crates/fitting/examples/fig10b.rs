@@ -8,11 +8,12 @@
 //!
 //! Run: `cargo run --release --example fig10b`
 
-use chainfit::{AnalyticBeam, BeamModel, Curve, fit_to_end};
+use beam::{Beam, BeamModel};
+use chainfit::{BeamCurve, Curve, fit_to_end};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (delta, phi) = (-0.2, -(2.0_f64).atan());
-    let beam = AnalyticBeam::new(BeamModel::KohLiu, 1.0, delta, phi)?;
+    let beam = BeamCurve::new(Beam::new(BeamModel::KohLiu, 1.0, true)?.shape(delta, phi)?);
     let fit = fit_to_end(&beam, 11)?;
     let chain = &fit.chain;
     println!("Fig. 10(b): Koh-Liu beam, extensible, L = 1, delta = {delta}, phi = {phi:.6} rad");

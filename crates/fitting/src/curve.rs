@@ -21,7 +21,7 @@ pub const SCAN_TURN: f64 = 0.25;
 /// fine), but it must be regular: `|dP/du| > 0` everywhere. The fitter only calls the
 /// methods with `u` in `[0, 1]` and treats any non-finite value as an invalid curve.
 ///
-/// Implementable by the analytic beams ([`crate::AnalyticBeam`]), by an arc-length
+/// Implementable by the analytic beams ([`crate::BeamCurve`]), by an arc-length
 /// elastica with dense output (`P`, `theta` from the dense output, `dP/du = s_total (cos
 /// theta, sin theta)`, turning rate from a curvature bound), and by polylines
 /// ([`crate::Polyline`]).

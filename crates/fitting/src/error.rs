@@ -1,7 +1,7 @@
 //! Typed errors: each says what is wrong and what is accepted.
 
-/// An invalid description of one of the test curves ([`crate::AnalyticBeam`],
-/// [`crate::CircularArc`], [`crate::Polyline`]).
+/// An invalid description of one of the curves ([`crate::CircularArc`],
+/// [`crate::Polyline`]; a [`crate::BeamCurve`]'s shape is checked by the `beam` crate).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CurveError {
     /// A parameter is NaN or infinite.
@@ -31,12 +31,6 @@ pub enum CurveError {
         min: f64,
         /// Largest accepted magnitude.
         max: f64,
-    },
-    /// The end tangent angle of a beam is not within a quarter turn.
-    #[error("phi = {phi} rad: the beam models (graphs y = v(x)) accept |phi| < pi/2")]
-    SlopeOutOfRange {
-        /// The rejected angle.
-        phi: f64,
     },
     /// A polyline needs at least two points.
     #[error("a polyline needs at least 2 points, got {count}")]
@@ -168,25 +162,4 @@ pub enum FitError {
         /// The rejected width.
         width: f64,
     },
-    /// An inverse-kinematics target that is not ahead of the base.
-    #[error(
-        "target x = {x}: the extensible beam needs the target ahead of the base (x > 0, \
-         the span L = x)"
-    )]
-    TargetNotAhead {
-        /// The rejected coordinate.
-        x: f64,
-    },
-    /// An inverse-kinematics target heading the beam models cannot reach.
-    #[error(
-        "target heading {heading} rad: the beam models accept |heading| < pi/2 (beyond a \
-         quarter turn needs the elastica model)"
-    )]
-    HeadingOutOfRange {
-        /// The rejected heading.
-        heading: f64,
-    },
-    /// The curve built for an inverse-kinematics target is invalid.
-    #[error(transparent)]
-    Curve(#[from] CurveError),
 }

@@ -7,16 +7,22 @@
 //!   length solved so that joint N lands on the free end (the default) or given.
 //! * [`Chain`]: joints, relative joint angles, end-effector pose, module rectangles, joint
 //!   limit checks.
-//! * [`solve_ik`]: inverse kinematics through the extensible analytic beam.
-//! * Test curves: [`AnalyticBeam`] (Koh-Liu, cubic), [`CircularArc`], [`Polyline`].
+//! * Curves: [`BeamCurve`] (a `beam::Shape`, Koh-Liu or cubic: what robots are fitted
+//!   onto), [`CircularArc`], [`Polyline`].
+//!
+//! Inverse kinematics is the fit itself: a chain fitted onto the beam that ends at the
+//! target (beamplan's `ik` command fits it onto its object model's curve).
 //!
 //! # Example
 //! ```
-//! use chainfit::{AnalyticBeam, BeamModel, fit_to_end};
-//! let beam = AnalyticBeam::new(BeamModel::KohLiu, 1.0, -0.2, -(2.0_f64).atan()).unwrap();
-//! let fit = fit_to_end(&beam, 11).unwrap();
+//! use beam::{Beam, BeamModel};
+//! use chainfit::{BeamCurve, fit_to_end};
+//! // Fig. 10(b)'s beam in beamplan's convention: L = 1, delta = -0.2, tan(phi) = -2.
+//! let shape = Beam::new(BeamModel::KohLiu, 1.0, true)?.shape(-0.2, -(2.0_f64).atan())?;
+//! let fit = fit_to_end(&BeamCurve::new(shape), 11).unwrap();
 //! assert_eq!(fit.chain.joints().len(), 12);
 //! assert!(fit.end_error.distance < 1e-12);
+//! # Ok::<(), beam::BeamError>(())
 //! ```
 
 #![deny(missing_docs)]
@@ -27,7 +33,6 @@ pub mod curve;
 mod curves;
 mod error;
 mod fit;
-mod ik;
 mod limits;
 mod probe;
 mod solve;
@@ -36,12 +41,11 @@ mod walk;
 pub use chain::{Chain, ModuleRect, Pose};
 pub use crossing::MAX_SCAN_STEPS;
 pub use curve::Curve;
-pub use curves::{AnalyticBeam, BeamModel, CircularArc, Polyline};
+pub use curves::{BeamCurve, CircularArc, Polyline};
 pub use error::{CurveError, FitError};
 pub use fit::{
-    Certification, EndError, Fit, FitOptions, MAX_MODULES, ModuleLength, Overrun, Reach,
-    fit_chain, fit_to_end, fit_with_module_length,
+    Certification, EndError, Fit, FitOptions, MAX_MODULES, ModuleLength, Overrun, Reach, fit_chain,
+    fit_to_end, fit_with_module_length,
 };
-pub use ik::{IkSolution, Target, beam_for_target, solve_ik};
 pub use limits::{JointLimit, LimitViolation};
 pub use solve::END_TOLERANCE;

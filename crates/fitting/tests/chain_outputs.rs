@@ -131,18 +131,20 @@ fn inverse_kinematics_reaches_targets() {
             (1.5, -0.6, -1.4),
             (0.5, 0.45, -1.2),
         ] {
-            let target = Target { x, y, heading };
-            let ik = solve_ik(model, target, 11, FitOptions::default()).unwrap();
-            assert_eq!(ik.beam.span(), x);
-            assert_eq!(ik.beam.delta(), y);
-            assert_eq!(ik.beam.phi(), heading);
-            let pose = ik.fit.chain.end_effector();
+            // The extensible beam through the target (span x, delta y, phi heading) and the
+            // chain fitted onto it.
+            let target = curve(model, x, y, heading);
+            let fit = fit_chain(&target, 11, FitOptions::default()).unwrap();
+            assert_eq!(target.shape().span(), x);
+            assert_eq!(target.shape().delta(), y);
+            assert_eq!(target.shape().phi(), heading);
+            let pose = fit.chain.end_effector();
             assert!((pose.position - Point2::new(x, y)).norm() < 1e-12);
             // The heading error is the chord-vs-tangent angle of the last module.
-            assert!(ik.fit.end_error.dheading.abs() < 0.2);
-            assert!((ik.fit.end_error.dheading - (pose.heading - heading)).abs() < 1e-12);
-            assert_module_lengths(&ik.fit.chain, 1e-12);
-            assert_on_beam(&ik.beam, &ik.fit.chain, 1e-9);
+            assert!(fit.end_error.dheading.abs() < 0.2);
+            assert!((fit.end_error.dheading - (pose.heading - heading)).abs() < 1e-12);
+            assert_module_lengths(&fit.chain, 1e-12);
+            assert_on_beam(&target, &fit.chain, 1e-9);
         }
     }
 }

@@ -64,7 +64,7 @@ fn koh_liu_fig10b_beam() {
 
 #[test]
 fn cubic_beam() {
-    check("cubic", &beam(chainfit::BeamModel::Cubic, 1.0, 0.3, 1.0));
+    check("cubic", &beam(BeamModel::Cubic, 1.0, 0.3, 1.0));
 }
 
 #[test]

@@ -4,7 +4,7 @@ mod common;
 
 use std::f64::consts::PI;
 
-use chainfit::{BeamModel, CircularArc, Curve, Polyline, curve::MONOTONE_TURN};
+use chainfit::{CircularArc, Curve, Polyline, curve::MONOTONE_TURN};
 use common::*;
 use nalgebra::Point2;
 
@@ -71,14 +71,18 @@ fn beams_satisfy_the_contract() {
         ] {
             let b = beam(model, 1.5, 1.5 * d, s);
             check_contract(&b, &format!("{model:?} {d} {s}"));
+            let shape = b.shape();
             for x in [0.0, 0.3, 1.5] {
+                // P(u) = (u L, v(u L)).
                 let p = b.point(x / 1.5);
-                assert_eq!(p.y, b.deflection(x));
+                assert_eq!(p.x, x / 1.5 * 1.5);
+                assert_eq!(p.y, shape.deflection(p.x));
             }
             let end = b.point(1.0);
             assert!((end.x - 1.5).abs() < 1e-15 && (end.y - 1.5 * d).abs() < 1e-14);
-            assert!((b.slope_at(1.5) - s).abs() < 1e-12 * s.abs().max(1.0));
-            assert!(b.slope_at(0.0).abs() < 1e-15 && b.deflection(0.0).abs() < 1e-15);
+            let slope_at = |x| shape.derivatives(x)[1];
+            assert!((slope_at(1.5) - s).abs() < 1e-12 * s.abs().max(1.0));
+            assert!(slope_at(0.0).abs() < 1e-15 && shape.deflection(0.0).abs() < 1e-15);
         }
     }
 }

@@ -2,9 +2,7 @@
 
 mod common;
 
-use chainfit::{
-    BeamModel, Certification, CircularArc, Curve, Reach, fit_to_end, fit_with_module_length,
-};
+use chainfit::{Certification, CircularArc, Curve, Reach, fit_to_end, fit_with_module_length};
 use common::*;
 
 #[test]

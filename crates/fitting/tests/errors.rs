@@ -2,6 +2,7 @@
 
 mod common;
 
+use beam::BeamError;
 use chainfit::*;
 use common::*;
 use nalgebra::{Point2, Vector2};
@@ -51,12 +52,12 @@ fn bad_module_lengths() {
 
 #[test]
 fn bad_curves() {
-    assert!(AnalyticBeam::new(BeamModel::KohLiu, f64::NAN, 0.0, 0.0).is_err());
-    assert!(AnalyticBeam::new(BeamModel::KohLiu, 0.0, 0.0, 0.0).is_err());
-    assert!(AnalyticBeam::new(BeamModel::KohLiu, -1.0, 0.0, 0.0).is_err());
-    assert!(AnalyticBeam::new(BeamModel::KohLiu, 1.0, 0.0, 1.6).is_err());
-    assert!(AnalyticBeam::new(BeamModel::KohLiu, 1.0, f64::INFINITY, 0.0).is_err());
-    assert!(AnalyticBeam::new(BeamModel::Cubic, 1e200, 0.0, 0.0).is_err());
+    assert!(try_curve(BeamModel::KohLiu, f64::NAN, 0.0, 0.0).is_err());
+    assert!(try_curve(BeamModel::KohLiu, 0.0, 0.0, 0.0).is_err());
+    assert!(try_curve(BeamModel::KohLiu, -1.0, 0.0, 0.0).is_err());
+    assert!(try_curve(BeamModel::KohLiu, 1.0, 0.0, 1.6).is_err());
+    assert!(try_curve(BeamModel::KohLiu, 1.0, f64::INFINITY, 0.0).is_err());
+    assert!(try_curve(BeamModel::Cubic, 1e200, 0.0, 0.0).is_err());
     assert!(CircularArc::new(0.0, 1.0).is_err());
     assert!(CircularArc::new(1.0, f64::NAN).is_err());
     assert!(Polyline::new(vec![Point2::new(0.0, 0.0)]).is_err());
@@ -142,18 +143,48 @@ fn misbehaving_curves_are_reported() {
     }
 }
 
+/// A target pose relative to the base: position `(x, y)`, heading of the last module.
+#[derive(Clone, Copy)]
+struct Target {
+    x: f64,
+    y: f64,
+    heading: f64,
+}
+
+fn t(x: f64, y: f64, heading: f64) -> Target {
+    Target { x, y, heading }
+}
+
+/// Why inverse kinematics failed: no beam ends at the target, or no chain fits it.
+#[derive(Debug)]
+enum Ik {
+    Beam(BeamError),
+    Fit(FitError),
+}
+
+/// Inverse kinematics as beamplan does it: the extensible beam ending at the target
+/// (span `x`, deflection `y`, end angle `heading`), and the chain fitted onto it.
+fn solve_ik(
+    model: BeamModel,
+    target: Target,
+    modules: usize,
+    options: FitOptions,
+) -> Result<Fit, Ik> {
+    let beam = try_curve(model, target.x, target.y, target.heading).map_err(Ik::Beam)?;
+    fit_chain(&beam, modules, options).map_err(Ik::Fit)
+}
+
 #[test]
 fn targets_out_of_reach() {
-    let t = |x, y, heading| Target { x, y, heading };
     let m = BeamModel::KohLiu;
     let options = FitOptions::default();
     assert!(matches!(
         solve_ik(m, t(0.0, 0.2, 0.0), 11, options),
-        Err(FitError::TargetNotAhead { .. })
+        Err(Ik::Beam(BeamError::NonPositiveLength(_)))
     ));
     assert!(matches!(
         solve_ik(m, t(-1.0, 0.2, 0.0), 11, options),
-        Err(FitError::TargetNotAhead { .. })
+        Err(Ik::Beam(BeamError::NonPositiveLength(_)))
     ));
     for h in [
         1.58,
@@ -163,24 +194,24 @@ fn targets_out_of_reach() {
     ] {
         assert!(matches!(
             solve_ik(m, t(1.0, 0.2, h), 11, options),
-            Err(FitError::HeadingOutOfRange { .. })
+            Err(Ik::Beam(BeamError::SlopeOutOfRange { .. }))
         ));
     }
     assert!(matches!(
         solve_ik(m, t(f64::NAN, 0.2, 0.0), 11, options),
-        Err(FitError::NonFinite { .. })
+        Err(Ik::Beam(BeamError::NonFinite { .. }))
     ));
     assert!(matches!(
         solve_ik(m, t(1.0, f64::INFINITY, 0.0), 11, options),
-        Err(FitError::NonFinite { .. })
+        Err(Ik::Beam(BeamError::NonFinite { .. }))
     ));
     assert!(matches!(
         solve_ik(m, t(1e200, 0.0, 0.0), 11, options),
-        Err(FitError::Curve(_))
+        Err(Ik::Beam(BeamError::OutOfScale { .. }))
     ));
     assert!(matches!(
         solve_ik(m, t(1.0, 0.2, 0.3), 0, options),
-        Err(FitError::NoModules)
+        Err(Ik::Fit(FitError::NoModules))
     ));
     // A fixed module length too long for the beam through the target.
     let fixed = FitOptions {
@@ -189,7 +220,7 @@ fn targets_out_of_reach() {
     };
     assert!(matches!(
         solve_ik(m, t(1.0, 0.2, 0.3), 11, fixed),
-        Err(FitError::ChainOffCurve { .. })
+        Err(Ik::Fit(FitError::ChainOffCurve { .. }))
     ));
 }
 
@@ -239,7 +270,7 @@ proptest! {
         l in prop_oneof![Just(f64::NAN), Just(-1.0), 1e-6f64..10.0, Just(1e-95)],
         turn in -1e3f64..1e3,
     ) {
-        if let Ok(b) = AnalyticBeam::new(BeamModel::KohLiu, span, delta, phi) {
+        if let Ok(b) = try_curve(BeamModel::KohLiu, span, delta, phi) {
             if let Ok(fit) = fit_to_end(&b, n) { prop_assert!(finite_fit(&fit)); }
             if let Ok(fit) = fit_with_module_length(&b, n, l) { prop_assert!(finite_fit(&fit)); }
             let options = FitOptions { module_length: ModuleLength::Fixed(l), overrun: Overrun::ExtendTangent };
@@ -249,9 +280,8 @@ proptest! {
             if let Ok(fit) = fit_to_end(&a, n) { prop_assert!(finite_fit(&fit)); }
             if let Ok(fit) = fit_with_module_length(&a, n, l) { prop_assert!(finite_fit(&fit)); }
         }
-        let target = Target { x: span, y: delta, heading: phi };
-        if let Ok(s) = solve_ik(BeamModel::Cubic, target, n, FitOptions::default()) {
-            prop_assert!(finite_fit(&s.fit));
+        if let Ok(fit) = solve_ik(BeamModel::Cubic, t(span, delta, phi), n, FitOptions::default()) {
+            prop_assert!(finite_fit(&fit));
         }
     }
 }

@@ -5,14 +5,14 @@
 
 mod common;
 
-use chainfit::{BeamModel, Curve, Reach, Target, fit_to_end, solve_ik};
+use chainfit::{Curve, FitOptions, Reach, fit_chain, fit_to_end};
 use common::*;
 
 #[test]
 fn fig10b_eleven_modules() {
     let b = fig10b();
-    assert!((b.phi() + 2.0_f64.atan()).abs() < 1e-15);
-    assert!((b.phi().to_degrees() + 63.434_948_822_922).abs() < 1e-9);
+    assert!((b.shape().phi() + 2.0_f64.atan()).abs() < 1e-15);
+    assert!((b.shape().phi().to_degrees() + 63.434_948_822_922).abs() < 1e-9);
     let fit = fit_to_end(&b, 11).unwrap();
     let chain = &fit.chain;
     println!("module length {:.15}", chain.module_length());
@@ -68,14 +68,11 @@ fn fig10b_eleven_modules() {
 
 #[test]
 fn fig10b_through_inverse_kinematics() {
-    let target = Target {
-        x: 1.0,
-        y: -0.2,
-        heading: -(2.0_f64).atan(),
-    };
-    let ik = solve_ik(BeamModel::KohLiu, target, 11, Default::default()).unwrap();
+    // The target pose (1, -0.2, -atan 2) as the extensible beam ending there.
+    let target = curve(BeamModel::KohLiu, 1.0, -0.2, -(2.0_f64).atan());
+    let ik = fit_chain(&target, 11, FitOptions::default()).unwrap();
     let direct = fit_to_end(&fig10b(), 11).unwrap();
-    assert_eq!(ik.fit.chain, direct.chain);
-    let end = ik.beam.point(1.0);
+    assert_eq!(ik.chain, direct.chain);
+    let end = target.point(1.0);
     assert!((end.x - 1.0).abs() < 1e-15 && (end.y + 0.2).abs() < 1e-15);
 }

@@ -3,8 +3,8 @@
 mod common;
 
 use chainfit::{
-    AnalyticBeam, BeamModel, CircularArc, Curve, FitOptions, ModuleLength, Overrun, Polyline,
-    fit_chain, fit_to_end, fit_with_module_length,
+    CircularArc, Curve, FitOptions, ModuleLength, Overrun, Polyline, fit_chain, fit_to_end,
+    fit_with_module_length,
 };
 use common::*;
 use nalgebra::Point2;
@@ -114,7 +114,7 @@ proptest! {
         n in 1usize..40,
     ) {
         let model = if cubic { BeamModel::Cubic } else { BeamModel::KohLiu };
-        let b = AnalyticBeam::new(model, span, d * span, phi).unwrap();
+        let b = curve(model, span, d * span, phi);
         let fit = match fit_to_end(&b, n) {
             Ok(fit) => fit,
             Err(e) => {

@@ -8,27 +8,25 @@
 
 mod common;
 
-use chainfit::{AnalyticBeam, BeamModel, Certification, Curve, FitError, Reach, fit_to_end};
+use beam::Beam;
+use chainfit::{BeamCurve, Certification, Curve, FitError, Reach, fit_to_end};
 use common::*;
 use nalgebra::{Point2, Vector2};
 
-/// The span for which the beam's arc length is `length` (an inextensible beam).
-fn inextensible(model: BeamModel, length: f64, delta: f64, phi: f64) -> AnalyticBeam {
-    let mut span = length;
-    for _ in 0..60 {
-        let b = AnalyticBeam::new(model, span, delta, phi).unwrap();
-        let next = span * length / b.arc_length();
-        if next == span {
-            break;
-        }
-        span = next;
-    }
-    AnalyticBeam::new(model, span, delta, phi).unwrap()
+/// The inextensible beam of arc length `length` (the span solved by the `beam` crate, as
+/// beamplan solves it).
+fn inextensible(model: BeamModel, length: f64, delta: f64, phi: f64) -> BeamCurve {
+    BeamCurve::new(
+        Beam::new(model, length, false)
+            .unwrap()
+            .shape(delta, phi)
+            .unwrap(),
+    )
 }
 
-/// A beam reporting a given arc length (beamplan's inextensible beams report their nominal
-/// length) and the bare speed bound, as beamplan's `BeamCurve` does.
-struct Reported<'a>(&'a AnalyticBeam, f64);
+/// A beam reporting a given arc length (an inextensible object's nominal length) instead
+/// of its integrated one.
+struct Reported<'a>(&'a BeamCurve, f64);
 
 impl Curve for Reported<'_> {
     fn point(&self, u: f64) -> Point2<f64> {
@@ -41,7 +39,7 @@ impl Curve for Reported<'_> {
         self.0.derivative(u)
     }
     fn speed_bound(&self) -> f64 {
-        self.0.speed_bound() / (1.0 + 1e-12)
+        self.0.speed_bound()
     }
     fn arc_length(&self) -> f64 {
         self.1
@@ -103,13 +101,14 @@ fn check<C: Curve + ?Sized>(
     Ok(false)
 }
 
-fn describe(beam: &AnalyticBeam, n: usize) -> String {
+fn describe(beam: &BeamCurve, n: usize) -> String {
+    let shape = beam.shape();
     format!(
         "{:?} span {:e} delta {:e} phi {:e} N {n}",
-        beam.model(),
-        beam.span(),
-        beam.delta(),
-        beam.phi()
+        shape.model(),
+        shape.span(),
+        shape.delta(),
+        shape.phi()
     )
 }
 
@@ -119,8 +118,12 @@ fn near_straight_beam_is_not_a_jump() {
     let beam = inextensible(BeamModel::KohLiu, 1.0, delta, phi);
     // The span beamplan solves for this beam (`beamplan shape --json`).
     let span = 0.999_999_953_877_499_8;
-    assert!((beam.span() - span).abs() < 1e-15, "{}", beam.span());
-    let given = AnalyticBeam::new(BeamModel::KohLiu, span, delta, phi).unwrap();
+    assert!(
+        (beam.shape().span() - span).abs() < 1e-15,
+        "{}",
+        beam.shape().span()
+    );
+    let given = curve(BeamModel::KohLiu, span, delta, phi);
     for b in [beam, given] {
         let what = || describe(&b, 11);
         assert_eq!(check(&b, 11, &what), Ok(false));
@@ -160,7 +163,7 @@ fn near_straight_sweep_has_no_spurious_no_exact_fit() {
             for &slope in &sizes {
                 let phi = slope.atan();
                 let beams = [
-                    AnalyticBeam::new(model, 1.0, delta, phi).unwrap(),
+                    curve(model, 1.0, delta, phi),
                     inextensible(model, 1.0, delta, phi),
                 ];
                 for b in &beams {

@@ -1,11 +1,11 @@
-//! Curves that implement [`crate::Curve`]: the analytic beams (graphs `y = v(x)`), exact
-//! circular arcs (which can curl through any number of turns), and polylines.
+//! Curves that implement [`crate::Curve`]: the analytic beams (graphs `y = v(x)` of the
+//! `beam` crate's shapes), exact circular arcs (which can curl through any number of
+//! turns), and polylines.
 
 mod arc;
-mod beam;
+mod beam_curve;
 mod polyline;
-mod quadrature;
 
 pub use arc::CircularArc;
-pub use beam::{AnalyticBeam, BeamModel};
+pub use beam_curve::BeamCurve;
 pub use polyline::Polyline;

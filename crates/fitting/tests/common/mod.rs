@@ -1,7 +1,9 @@
 //! Checks shared by the integration tests.
 #![allow(dead_code)]
 
-use chainfit::{AnalyticBeam, BeamModel, Chain, Curve, Polyline};
+pub use beam::BeamModel;
+use beam::{Beam, BeamError};
+use chainfit::{BeamCurve, Chain, Curve, Polyline};
 use nalgebra::Point2;
 
 /// Every module has the chain's module length to `tol`.
@@ -34,9 +36,9 @@ pub fn assert_on_curve<C: Curve + ?Sized>(curve: &C, chain: &Chain, tol: f64) {
 }
 
 /// For a beam, every joint satisfies |y - v(x)| <= tol.
-pub fn assert_on_beam(beam: &AnalyticBeam, chain: &Chain, tol: f64) {
+pub fn assert_on_beam(beam: &BeamCurve, chain: &Chain, tol: f64) {
     for (k, p) in chain.joints().iter().enumerate() {
-        let v = beam.deflection(p.x);
+        let v = beam.shape().deflection(p.x);
         assert!((p.y - v).abs() <= tol, "joint {k}: y {} vs v(x) {v}", p.y);
     }
 }
@@ -61,13 +63,31 @@ pub fn assert_first_crossings<C: Curve + ?Sized>(curve: &C, chain: &Chain, sampl
     }
 }
 
-/// The beam family used across tests.
-pub fn beam(model: BeamModel, span: f64, delta: f64, slope: f64) -> AnalyticBeam {
-    AnalyticBeam::new(model, span, delta, slope.atan()).unwrap()
+/// The extensible beam of span `span` through `(span, delta)` with end angle `phi`, as a
+/// curve (`beam`'s errors for inputs it does not take).
+pub fn try_curve(
+    model: BeamModel,
+    span: f64,
+    delta: f64,
+    phi: f64,
+) -> Result<BeamCurve, BeamError> {
+    Ok(BeamCurve::new(
+        Beam::new(model, span, true)?.shape(delta, phi)?,
+    ))
+}
+
+/// [`try_curve`] for inputs it takes.
+pub fn curve(model: BeamModel, span: f64, delta: f64, phi: f64) -> BeamCurve {
+    try_curve(model, span, delta, phi).unwrap()
+}
+
+/// The beam family used across tests: end slope `slope` (`phi = atan(slope)`).
+pub fn beam(model: BeamModel, span: f64, delta: f64, slope: f64) -> BeamCurve {
+    curve(model, span, delta, slope.atan())
 }
 
 /// The Fig. 10(b) beam in our convention (delta = -0.2, tan phi = -2, L = 1).
-pub fn fig10b() -> AnalyticBeam {
+pub fn fig10b() -> BeamCurve {
     beam(BeamModel::KohLiu, 1.0, -0.2, -2.0)
 }
 
