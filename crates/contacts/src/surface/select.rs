@@ -60,16 +60,9 @@ pub(super) fn select(
                     return Ok(part);
                 }
             }
-            // Bisect the feasibility boundary instead.
-            let (mut lo, mut hi) = (lo, hi);
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                if feasible(&build(mid)) {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
+            // Bisect the feasibility boundary instead (`hi` is feasible, `lo` is not).
+            let (_, hi) =
+                root::bisect(|x| Ok::<_, ContactError>(feasible(&build(x))), (lo, hi), 60)?;
             Ok(build(hi))
         }
         SurfaceFamily::Fourier => {
