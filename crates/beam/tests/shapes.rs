@@ -133,15 +133,17 @@ fn basis_functions_meet_their_end_conditions() {
 fn basis_bounds_hold_and_are_tight() {
     for model in models() {
         let n = 100_000;
-        let (mut f2_max, mut f2_variation, mut f1_slope) = (0.0_f64, 0.0, 0.0_f64);
-        for i in 0..=n {
-            let b = model.basis(i as f64 / n as f64);
-            f2_max = f2_max.max(b.slope[0].abs());
-            f1_slope = f1_slope.max(b.deflection[1].abs());
-            if i < n {
-                f2_variation += b.slope[1].abs() / n as f64;
-            }
-        }
+        // |f2|, |f2'| and |f1'| on a grid of n + 1 points of [0, 1].
+        let grid = |pick: fn(beam::Basis) -> f64| -> Vec<f64> {
+            (0..=n)
+                .map(|i| pick(model.basis(i as f64 / n as f64)).abs())
+                .collect()
+        };
+        let largest = |values: Vec<f64>| values.into_iter().fold(0.0, f64::max);
+        let f2_max = largest(grid(|b| b.slope[0]));
+        let f1_slope = largest(grid(|b| b.deflection[1]));
+        // integral |f2'| by the left Riemann sum (|f2'| is piecewise monotone).
+        let f2_variation = grid(|b| b.slope[1])[..n].iter().sum::<f64>() / n as f64;
         let (max_bound, variation_bound) = model.slope_basis_bounds();
         assert!(
             f2_max <= max_bound && max_bound - f2_max < 1e-3,
