@@ -1,8 +1,9 @@
 //! Placing the tangent point `B`: least small-slope energy among the contact points that
 //! keep the object on the free side (canonical orientation, obstacle below).
 
+use beam::root;
+
 use crate::error::ContactError;
-use crate::root;
 
 use super::free::FreePart;
 use super::geometry::max_contact;
@@ -59,16 +60,9 @@ pub(super) fn select(
                     return Ok(part);
                 }
             }
-            // Bisect the feasibility boundary instead.
-            let (mut lo, mut hi) = (lo, hi);
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                if feasible(&build(mid)) {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
+            // Bisect the feasibility boundary instead (`hi` is feasible, `lo` is not).
+            let (_, hi) =
+                root::bisect(|x| Ok::<_, ContactError>(feasible(&build(x))), (lo, hi), 60)?;
             Ok(build(hi))
         }
         SurfaceFamily::Fourier => {

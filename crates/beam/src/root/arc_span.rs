@@ -1,6 +1,8 @@
-//! The inextensible span solve shared by the models: find `L` with `arc(L) = length`.
+//! The span at which an expensive arc length equals a length: `arc(L) = length`, by model
+//! steps on the arc length's excess over a known function (the contact models' span
+//! solve: a curve through supports whose every evaluation is a linear solve).
 
-use crate::root;
+use super::{brent, golden};
 
 /// How a span search ended without a root.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -31,10 +33,26 @@ const ACCEPTED: f64 = 1e3;
 /// linear, quadratic) and solves `m(L) + E(L) = length` for the next span by Newton's
 /// method on that cheap closed-form model, kept inside the current bracket (or above
 /// `l_min` until a negative residual is seen). Steps that leave the bracket bisect it;
-/// after [`MODEL_STEPS`] Brent's method finishes. Stops at `|residual| <= 4 eps length`.
-/// Returns the payload of the evaluation with the smallest residual. When `arc` is
-/// monotone the root is unique; otherwise this is the largest one reached from `start`.
-pub fn solve_span<T, E>(
+/// after 40 model steps [`brent`] finishes (a residual that grows on the way down is a
+/// minimum of `arc`, located by [`golden`]). Stops at `|residual| <= 4 eps length`.
+///
+/// Returns `Ok(Ok((span, payload)))` with the payload of the evaluation with the smallest
+/// residual (accepted within 1000 times that tolerance), or `Ok(Err(failure))`; `eval`'s
+/// errors are passed through. When `arc` is monotone the root is unique; otherwise this
+/// is the largest one reached from `start`.
+///
+/// # Example
+/// ```
+/// use beam::root::solve_arc_span;
+/// // arc(L) = L + 0.1 / L (a stand-in for an expensive arc length), length 1.2.
+/// let (span, ()) = solve_arc_span(1.2, (0.2, 1.2), |l| (l, 1.0), |l| {
+///     Ok::<_, ()>(Some((l + 0.1 / l - 1.2, ())))
+/// })
+/// .unwrap()
+/// .unwrap();
+/// assert!((span + 0.1 / span - 1.2).abs() < 1e-15);
+/// ```
+pub fn solve_arc_span<T, E>(
     length: f64,
     (mut l_min, start): (f64, f64),
     base: impl Fn(f64) -> (f64, f64),
@@ -95,7 +113,7 @@ pub fn solve_span<T, E>(
                 // The residual grew on the way down: arc(L) has a minimum above `guess`.
                 // If even that minimum is above the length there is no root; otherwise
                 // it brackets the largest root with `hi`.
-                let (x, r_min) = root::golden(
+                let (x, r_min) = golden(
                     |x| Ok(residual(x)?.unwrap_or(f64::MAX)),
                     guess,
                     hi.0,
@@ -123,7 +141,7 @@ pub fn solve_span<T, E>(
         };
         // Both ends are solvable; a span between them that is not counts as "too long"
         // and the final residual check decides.
-        let searched = root::brent(
+        let searched = brent(
             |x| Ok(residual(x)?.unwrap_or(f64::MAX)),
             lo,
             hi,
@@ -219,7 +237,7 @@ mod tests {
     fn solves_a_model_problem_with_few_evaluations() {
         // arc(L) = L + 0.1 / L: root of L + 0.1 / L = 1.2 below 1.2.
         let mut evals = 0;
-        let out = solve_span(
+        let out = solve_arc_span(
             1.2,
             (0.2, 1.2),
             |l| (l, 1.0),
@@ -234,7 +252,7 @@ mod tests {
         assert!((out.0 - root).abs() < 1e-14, "{} vs {root}", out.0);
         assert!(evals <= 7, "{evals} evaluations");
         // Unreachable: arc above the length everywhere.
-        let out = solve_span(
+        let out = solve_arc_span(
             1.0,
             (0.5, 1.0),
             |l| (l, 1.0),
