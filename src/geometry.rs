@@ -3,8 +3,9 @@
 
 use std::f64::consts::{PI, TAU};
 
-/// A point of the plane, in whichever frame the caller works in.
-pub type Point = nalgebra::Point2<f64>;
+/// A point of the plane, in whichever frame the caller works in; [`place`] puts a local
+/// point in the world.
+pub use beam::{Point, place};
 
 /// `angle` wrapped into `[-pi, pi)`.
 #[inline]
@@ -17,16 +18,6 @@ pub fn wrap_angle(angle: f64) -> f64 {
     } else {
         shifted.rem_euclid(TAU) - PI
     }
-}
-
-/// `local` placed in the world by the frame at `(x, y)` turned by the angle whose sine
-/// and cosine are given.
-#[inline]
-pub fn place(local: &Point, x: f64, y: f64, (sin, cos): (f64, f64)) -> Point {
-    Point::new(
-        x + cos * local.x - sin * local.y,
-        y + sin * local.x + cos * local.y,
-    )
 }
 
 /// The inverse of [`place`]: the local coordinates of `world` in the frame at `(x, y)`

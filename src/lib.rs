@@ -9,7 +9,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`beam`] | the analytic beams: models, span solve, quadrature, sampling |
+//! | [`beam`] | (the `crates/beam` crate) the analytic beams: models, span solve, quadrature, sampling |
 //! | [`geometry`] | points, frames, angles, segment distances |
 //! | [`space`] | configurations, their ranges, and the configuration space |
 //! | [`model`] | every shape model behind [`model::ShapeModel`], and the one factory |
@@ -34,7 +34,7 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod beam;
+pub use ::beam;
 pub mod cli;
 pub mod geometry;
 pub mod model;

@@ -5,7 +5,7 @@ mod common;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use beamplan::beam::{
-    Beam, BeamModel, Shape, ShapeError, ShapeSampler, Spacing, discrete_curvature_energy,
+    Beam, BeamError, BeamModel, Shape, ShapeSampler, Spacing, discrete_curvature_energy,
 };
 use proptest::prelude::*;
 
@@ -361,13 +361,13 @@ fn discrete_energy_converges_to_the_curvature_energy() {
         [[0.0, 0.0], [0.0, 0.0], [1.0, 1.0]].map(|[x, y]| beamplan::geometry::Point::new(x, y));
     assert_eq!(
         discrete_curvature_energy(&repeated),
-        Err(ShapeError::DegeneratePolyline { index: 0 })
+        Err(BeamError::DegeneratePolyline { index: 0 })
     );
 }
 
 #[test]
 fn infeasible_inputs_return_their_errors() {
-    use ShapeError::*;
+    use BeamError::*;
     let kl = BeamModel::KohLiu;
     assert_eq!(Beam::new(kl, 0.0, false), Err(NonPositiveLength(0.0)));
     assert_eq!(Beam::new(kl, -1.0, true), Err(NonPositiveLength(-1.0)));

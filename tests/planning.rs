@@ -306,6 +306,74 @@ fn planners_stop_at_their_time_limit_on_an_enclosed_goal() {
     }
 }
 
+#[test]
+fn objectives_parse_and_rrt_star_gives_valid_paths_for_each() {
+    assert_eq!("length".parse(), Ok(ObjectiveKind::PathLength));
+    assert_eq!("deformation".parse(), Ok(ObjectiveKind::Deformation));
+    assert_eq!("weighted:0.25".parse(), Ok(ObjectiveKind::Weighted(0.25)));
+    for bad in ["weighted:1.5", "weighted:x", "energy", ""] {
+        assert!(bad.parse::<ObjectiveKind>().is_err(), "{bad}");
+    }
+    let scene = shipped_named("wall-gap");
+    for objective in [
+        ObjectiveKind::PathLength,
+        ObjectiveKind::Deformation,
+        ObjectiveKind::Weighted(0.5),
+    ] {
+        let planned = scene
+            .plan(
+                &PlanRequest {
+                    objective: Some(objective),
+                    first_solution: false,
+                    ..request(&scene, Algorithm::RrtStar, 2)
+                },
+                None,
+            )
+            .unwrap();
+        assert!(planned.solved(), "{objective:?}");
+        assert!(
+            !planned.cut_short,
+            "{objective:?}: converged within the limit"
+        );
+        recheck(&scene, &planned.path).unwrap();
+    }
+}
+
+/// PRM's roadmap persists: a second query on the same scene reuses it, so it needs far
+/// fewer new samples than the first.
+#[test]
+fn prm_roadmap_serves_a_second_query() {
+    let scene = shipped_named("cluttered");
+    let space = scene.space;
+    let step = default_step(scene.object.length, scene.planner.resolution);
+    let mut roadmap = Prm::new();
+    let termination = Termination::none().time_limit(scene.planner.time_limit);
+    let mut checker = scene.certified_checker();
+    let mut first = Query::new(&space, &mut checker, scene.start, scene.goal, step, 1);
+    let plan = solve(&mut roadmap, &mut first, &termination);
+    assert_eq!(plan.outcome, Outcome::Solved);
+    let size = roadmap.size();
+    // The reverse query, from a fresh random stream.
+    let mut checker = scene.certified_checker();
+    let mut second = Query::new(&space, &mut checker, scene.goal, scene.start, step, 2);
+    let again = solve(&mut roadmap, &mut second, &termination);
+    assert_eq!(again.outcome, Outcome::Solved);
+    assert_eq!(
+        (again.path[0], *again.path.last().unwrap()),
+        (scene.goal, scene.start)
+    );
+    // The recheck wants start to goal: the same motions, walked back.
+    let back: Vec<Config> = again.path.iter().rev().copied().collect();
+    recheck(&scene, &back).unwrap();
+    assert!(
+        again.stats.iterations * 10 < plan.stats.iterations.max(10),
+        "second query took {} iterations, the first {}",
+        again.stats.iterations,
+        plan.stats.iterations
+    );
+    assert!(roadmap.size() >= size + 2);
+}
+
 /// The whole run (search, certification, post-processing) heeds the time limit, says when
 /// the limit cut it short, and gives a valid path either way.
 #[test]

@@ -170,7 +170,7 @@ fn bad_values_are_typed_errors_at_their_line() {
     );
     assert_eq!(
         assert_invalid(&e, "object.model", 10),
-        &BadValue::Shape(beamplan::beam::ShapeError::ExtensibleElastica)
+        &BadValue::Shape(beamplan::model::ShapeError::ExtensibleElastica)
     );
     // The elastica takes end angles beyond a quarter turn; the beams do not.
     let elastica = VALID.replace(

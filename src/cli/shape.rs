@@ -7,12 +7,12 @@ use clap::Args;
 use serde::Serialize;
 
 use super::CliError;
-use crate::beam::Spacing;
 use crate::model::{
     BRANCHES, Held, ModelKind, ObjectDescription, ObjectModel, ShapeError, ShapeModel, Stability,
     branch_named,
 };
 use crate::space::Config;
+use beam::Spacing;
 
 #[derive(Debug, Args)]
 pub struct ShapeArgs {
@@ -173,7 +173,9 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
         .chain(report.points.iter().flatten())
         .find(|v| !v.is_finite())
     {
-        return Err(flags(ShapeError::OutOfScale { size: bad }));
+        return Err(flags(ShapeError::Beam(beam::BeamError::OutOfScale {
+            size: bad,
+        })));
     }
     let mut out = std::io::stdout().lock();
     if args.json {

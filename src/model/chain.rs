@@ -86,7 +86,7 @@ impl ShapeModel for ChainModel {
     /// The joints, whatever `points` asks (the chain is its own drawing).
     fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {
         if points < 2 {
-            return Err(ShapeError::TooFewSamples(points));
+            return Err(ShapeError::Beam(beam::BeamError::TooFewSamples(points)));
         }
         let mut out = Vec::with_capacity(self.modules + 1);
         self.joints(q, &mut out)?;

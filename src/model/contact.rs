@@ -27,9 +27,10 @@ use beamplan_contacts::{
 };
 
 use super::{Equilibrium, GraphModel, Loads, MotionBound, NoBound, Sampled, ShapeModel};
-use crate::beam::{BeamModel, Shape, ShapeError};
 use crate::geometry::{Point, point_segment_distance_sq};
+use crate::model::ShapeError;
 use crate::space::{Config, Interval};
+use beam::{BeamModel, Shape};
 
 /// Relative depth under which a point of a resting curve counts as on its peg's outline
 /// (the tangency is found to ~1e-14).
@@ -335,7 +336,7 @@ impl ShapeModel for ContactModel {
             return self.free.curve(q, points);
         };
         if points < 2 {
-            return Err(ShapeError::TooFewSamples(points));
+            return Err(ShapeError::Beam(beam::BeamError::TooFewSamples(points)));
         }
         let fine = Sampler::new(8 * points).map_err(sampler_error)?;
         let mut dense = Vec::new();
@@ -390,15 +391,15 @@ impl ShapeModel for ContactModel {
     fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError> {
         for phi in [phi.min, phi.max] {
             if phi.abs() >= FRAC_PI_2 {
-                return Err(ShapeError::SlopeOutOfRange { phi });
+                return Err(ShapeError::Beam(beam::BeamError::SlopeOutOfRange { phi }));
             }
         }
         for delta in [delta.min, delta.max] {
             if !self.extensible && delta.abs() >= self.length {
-                return Err(ShapeError::DeflectionUnreachable {
+                return Err(ShapeError::Beam(beam::BeamError::DeflectionUnreachable {
                     delta,
                     length: self.length,
-                });
+                }));
             }
         }
         Ok(())

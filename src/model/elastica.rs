@@ -12,8 +12,8 @@
 //! the elastica are certified with that bound.
 
 use super::{Equilibrium, Loads, MotionBound, NoBound, Sampled, ShapeModel, Stability};
-use crate::beam::ShapeError;
 use crate::geometry::Point;
+use crate::model::ShapeError;
 use crate::space::{Config, Interval};
 
 /// Halvings of a change whose bound the quadratic model does not trust.
@@ -46,7 +46,7 @@ pub(super) fn chord_gap(rod: &elastica::Elastica, samples: usize) -> f64 {
 /// Fewer than 2 points.
 pub(super) fn rod_curve(rod: &elastica::Elastica, points: usize) -> Result<Vec<Point>, ShapeError> {
     if points < 2 {
-        return Err(ShapeError::TooFewSamples(points));
+        return Err(ShapeError::Beam(beam::BeamError::TooFewSamples(points)));
     }
     let h = rod.length() / (points - 1) as f64;
     let mut curve: Vec<Point> = (0..points - 1)
@@ -63,7 +63,10 @@ pub(super) fn rod_curve(rod: &elastica::Elastica, points: usize) -> Result<Vec<P
 pub(super) fn reachable(delta: Interval, length: f64) -> Result<(), ShapeError> {
     for delta in [delta.min, delta.max] {
         if delta.abs() >= length {
-            return Err(ShapeError::DeflectionUnreachable { delta, length });
+            return Err(ShapeError::Beam(beam::BeamError::DeflectionUnreachable {
+                delta,
+                length,
+            }));
         }
     }
     Ok(())

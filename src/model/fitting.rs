@@ -1,80 +1,12 @@
 //! The curves of this project's models as [`chainfit::Curve`]s, for fitting chains of
 //! rigid modules onto them (planar hyper-redundant robots, the paper's Fig. 10).
 
-use chainfit::Curve;
+use chainfit::{BeamCurve, Curve};
 use nalgebra::Vector2;
 
 use super::{ObjectModel, ShapeError};
-use crate::beam::Shape;
 use crate::geometry::Point;
 use crate::space::Config;
-
-/// An analytic beam's graph `y = v(x)` as the curve `P(u) = (u L, v(u L))`.
-#[derive(Debug, Clone, Copy)]
-pub struct BeamCurve {
-    shape: Shape,
-    speed_bound: f64,
-    turn_rate: f64,
-    arc_length: f64,
-}
-
-impl BeamCurve {
-    /// The fitting curve of a beam shape.
-    pub fn new(shape: Shape) -> BeamCurve {
-        let l = shape.span();
-        let d = shape.delta() / l;
-        let s = shape.end_slope();
-        let model = shape.model();
-        // |v'| <= |d| max|f1'| + |s| max|f2'|, and max|f2'| = 1 for both models.
-        let max_slope = d.abs() * model.max_deflection_basis_slope() + s.abs();
-        BeamCurve {
-            shape,
-            speed_bound: l * (1.0 + max_slope * max_slope).sqrt(),
-            // |d theta / du| = L |v''| / (1 + v'^2) <= L max|v''|.
-            turn_rate: model.max_slope_rate(d, s),
-            arc_length: shape.arc_length(),
-        }
-    }
-}
-
-impl Curve for BeamCurve {
-    fn point(&self, u: f64) -> Point {
-        self.point_and_derivative(u).0
-    }
-
-    fn tangent_angle(&self, u: f64) -> f64 {
-        self.shape.derivatives(u * self.shape.span())[1].atan()
-    }
-
-    fn derivative(&self, u: f64) -> Vector2<f64> {
-        self.point_and_derivative(u).1
-    }
-
-    #[inline]
-    fn point_and_derivative(&self, u: f64) -> (Point, Vector2<f64>) {
-        let l = self.shape.span();
-        let [v, dv, _] = self.shape.derivatives(u * l);
-        (Point::new(u * l, v), Vector2::new(l, l * dv))
-    }
-
-    fn speed_bound(&self) -> f64 {
-        self.speed_bound
-    }
-
-    fn arc_length(&self) -> f64 {
-        self.arc_length
-    }
-
-    /// At least one ulp ahead (so the fitter always advances): beyond `turn` by at most
-    /// the turning over one ulp of `u`.
-    fn turn_limit(&self, u: f64, turn: f64) -> f64 {
-        if self.turn_rate > 0.0 {
-            (u + turn / self.turn_rate).max(u.next_up()).min(1.0)
-        } else {
-            1.0
-        }
-    }
-}
 
 /// A solved free-end elastica, parametrised by `u = s / length`, through its dense output.
 pub struct ElasticaCurve {

@@ -4,9 +4,10 @@
 use std::f64::consts::FRAC_PI_2;
 
 use super::{Equilibrium, Loads, MotionBound, NoBound, Sampled, ShapeModel};
-use crate::beam::{Beam, BeamModel, Shape, ShapeError, ShapeSampler, Spacing};
 use crate::geometry::Point;
+use crate::model::ShapeError;
 use crate::space::{Config, Interval};
+use beam::{Beam, BeamModel, Shape, ShapeSampler, Spacing};
 
 /// A graph beam of one object: its [`Beam`] and a sampler of its sample count.
 #[derive(Debug, Clone)]
@@ -26,7 +27,7 @@ impl GraphModel {
     ) -> Result<GraphModel, ShapeError> {
         // Builds the model's quadrature tables now (once per process, on first use), so
         // that no check pays for them.
-        crate::beam::quadrature::rule(model, 0);
+        beam::quadrature::rule(model, 0);
         Ok(GraphModel {
             beam: Beam::new(model, length, extensible)?,
             sampler: ShapeSampler::new(model, samples)?,
@@ -82,9 +83,10 @@ impl ShapeModel for GraphModel {
     }
 
     fn curve(&self, q: &Config, points: usize) -> Result<Vec<Point>, ShapeError> {
-        self.beam
+        Ok(self
+            .beam
             .shape(q.delta, q.phi)?
-            .points(points, Spacing::UniformArcLength)
+            .points(points, Spacing::UniformArcLength)?)
     }
 
     fn energy(&self, q: &Config) -> Result<f64, ShapeError> {
@@ -157,16 +159,16 @@ impl ShapeModel for GraphModel {
     fn check_ranges(&self, delta: Interval, phi: Interval) -> Result<(), ShapeError> {
         for phi in [phi.min, phi.max] {
             if phi.abs() >= FRAC_PI_2 {
-                return Err(ShapeError::SlopeOutOfRange { phi });
+                return Err(ShapeError::Beam(beam::BeamError::SlopeOutOfRange { phi }));
             }
         }
         if !self.beam.extensible() {
             for delta in [delta.min, delta.max] {
                 if delta.abs() >= self.beam.length() {
-                    return Err(ShapeError::DeflectionUnreachable {
+                    return Err(ShapeError::Beam(beam::BeamError::DeflectionUnreachable {
                         delta,
                         length: self.beam.length(),
-                    });
+                    }));
                 }
             }
         }

@@ -14,8 +14,8 @@
 //! it (the solves along the motion disagree with its speed bound).
 
 use super::{Equilibrium, MotionBound, NoBound, Sampled, ShapeModel};
-use crate::beam::ShapeError;
 use crate::geometry::{Point, place, segment_segment_distance_sq};
+use crate::model::ShapeError;
 use crate::space::{Config, Interval};
 
 /// How large grippers are drawn, as a share of the object's length.

@@ -17,6 +17,7 @@ mod chain;
 mod contact;
 mod contract;
 mod elastica;
+mod error;
 mod fitting;
 mod graph;
 mod held;
@@ -25,8 +26,6 @@ pub mod supports;
 use std::fmt;
 use std::str::FromStr;
 
-/// Why a shape could not be computed (every model's).
-pub use crate::beam::ShapeError;
 /// Which equilibrium an object held at both ends takes, where a pose has two.
 pub use ::elastica::HeldBranch;
 pub use chain::ChainModel;
@@ -36,18 +35,19 @@ pub use contract::{
     world_curve,
 };
 pub use elastica::ElasticaModel;
+pub use error::ShapeError;
 pub use fitting::{ElasticaCurve, ModelCurve};
 pub use graph::GraphModel;
 pub use held::HeldModel;
 
 /// The analytic beam as a fitting curve (the robot's chain is fitted onto it).
-pub use fitting::BeamCurve;
+pub use chainfit::BeamCurve;
 
 use beamplan_contacts::Peg;
 
-use crate::beam::BeamModel;
 use crate::geometry::Point;
 use crate::space::{Config, Interval};
+use beam::BeamModel;
 
 /// The curve models a scene's `object.model` can name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]

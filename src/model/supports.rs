@@ -11,8 +11,8 @@ use beamplan_contacts::{
 pub use beamplan_contacts::{ContactError, ObstacleSide, Surface};
 
 use super::{Equilibrium, Loads};
-use crate::beam::BeamModel;
 use crate::geometry::Point;
+use beam::BeamModel;
 
 /// One support's contact state.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -447,7 +447,9 @@ fn object(
     })?;
     built.check_ranges(delta, phi).map_err(|e| {
         let (key, span) = match e {
-            ShapeError::SlopeOutOfRange { .. } => ("object.phi", o.phi.span()),
+            ShapeError::Beam(beam::BeamError::SlopeOutOfRange { .. }) => {
+                ("object.phi", o.phi.span())
+            }
             _ => ("object.delta", o.delta.span()),
         };
         src.error(span, key, e.into())

@@ -5,11 +5,11 @@
 use serde::Serialize;
 
 use super::{LoadReport, ShapeArgs, ShapeReport};
-use crate::beam::BeamModel;
 use crate::cli::CliError;
 use crate::geometry::Point;
 use crate::model::supports::{ContactError, ObstacleSide, Surface, on_supports, on_surface};
 use crate::model::{Equilibrium, ModelKind};
+use beam::BeamModel;
 
 /// One support's contact state in the JSON.
 #[derive(Serialize)]
