@@ -6,8 +6,9 @@
 //! `|delta|` at `L = 0` and at least `L` everywhere, so there is exactly one root in
 //! `(0, length]` whenever `|delta| < length`. The solve:
 //!
-//! 1. a table of the unit object's spans on a `(delta, phi)` grid ([`SpanTable`], built
-//!    once per model) gives a guess within about 1e-6 where planners work;
+//! 1. a table of the unit object's spans on a `(delta, phi)` grid ([`SpanTable`], shipped
+//!    with the crate: the solved table's bits, so that no process spends 7 ms building
+//!    it) gives a guess within about 1e-6 where planners work;
 //! 2. Chebyshev steps from it ([`polish_span`]) on the rule the shape needs, each from one
 //!    evaluation of the arc length and its first three derivatives, usually finish in one;
 //! 3. otherwise (outside the table, or three steps not enough) Newton's method safeguarded
@@ -288,7 +289,9 @@ const DELTA_NODES: usize = 2 * DELTA_STEPS + 5;
 const PHI_NODES: usize = 2 * PHI_STEPS + 5;
 
 impl SpanTable {
-    fn new(model: BeamModel) -> SpanTable {
+    /// The table solved afresh: about 12 800 span solves (7 ms). The shipped tables hold
+    /// its bits.
+    fn computed(model: BeamModel) -> SpanTable {
         let spans = (0..DELTA_NODES * PHI_NODES)
             .map(|k| {
                 let delta = -DELTA_EDGE + (k / PHI_NODES) as f64 * TABLE_STEP;
@@ -297,6 +300,26 @@ impl SpanTable {
                     .map_or(f64::NAN, |(span, _)| span)
             })
             .collect();
+        SpanTable { spans }
+    }
+
+    /// The shipped table of `model`: [`SpanTable::computed`]'s values, bit for bit, as
+    /// little-endian `f64`s in `span_tables/` (a test holds the two equal; it rewrites the
+    /// files when run with `BEAM_WRITE_SPAN_TABLES=1`, after a change to the solve).
+    fn shipped(model: BeamModel) -> SpanTable {
+        let bytes: &[u8] = match model {
+            BeamModel::KohLiu => include_bytes!("span_tables/koh-liu.f64"),
+            BeamModel::Cubic => include_bytes!("span_tables/cubic.f64"),
+        };
+        let spans = bytes
+            .chunks_exact(8)
+            .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
+            .collect::<Vec<f64>>();
+        assert_eq!(
+            spans.len(),
+            DELTA_NODES * PHI_NODES,
+            "a shipped span table's size"
+        );
         SpanTable { spans }
     }
 
@@ -335,13 +358,12 @@ fn cubic_weights(t: f64) -> [f64; 4] {
     ]
 }
 
-/// The model's span table, built at first use (about 12 800 span solves, 7 ms: the first
-/// inextensible [`Beam`] of the model builds it).
+/// The model's span table, read from the shipped bytes at first use (microseconds).
 pub(crate) fn span_table(model: BeamModel) -> &'static SpanTable {
     static KOH_LIU: std::sync::LazyLock<SpanTable> =
-        std::sync::LazyLock::new(|| SpanTable::new(BeamModel::KohLiu));
+        std::sync::LazyLock::new(|| SpanTable::shipped(BeamModel::KohLiu));
     static CUBIC: std::sync::LazyLock<SpanTable> =
-        std::sync::LazyLock::new(|| SpanTable::new(BeamModel::Cubic));
+        std::sync::LazyLock::new(|| SpanTable::shipped(BeamModel::Cubic));
     match model {
         BeamModel::KohLiu => &KOH_LIU,
         BeamModel::Cubic => &CUBIC,
@@ -394,6 +416,38 @@ mod tests {
         }
         assert!(span_table(BeamModel::KohLiu).guess(0.95, 0.0).is_none());
         assert!(span_table(BeamModel::KohLiu).guess(0.0, -1.4).is_none());
+    }
+
+    /// The shipped tables are the solved ones, bit for bit (NaN where a node has no span
+    /// included). With `BEAM_WRITE_SPAN_TABLES=1` it writes the solved tables instead.
+    #[test]
+    fn the_shipped_span_tables_are_the_solved_ones_bit_for_bit() {
+        for (model, file) in [
+            (BeamModel::KohLiu, "koh-liu.f64"),
+            (BeamModel::Cubic, "cubic.f64"),
+        ] {
+            let solved = SpanTable::computed(model);
+            if std::env::var_os("BEAM_WRITE_SPAN_TABLES").is_some() {
+                let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("src/span_tables")
+                    .join(file);
+                let bytes: Vec<u8> = solved.spans.iter().flat_map(|v| v.to_le_bytes()).collect();
+                std::fs::write(&path, bytes).unwrap();
+                continue;
+            }
+            let shipped = SpanTable::shipped(model);
+            let differ = solved
+                .spans
+                .iter()
+                .zip(&shipped.spans)
+                .filter(|(a, b)| a.to_bits() != b.to_bits())
+                .count();
+            assert_eq!(
+                differ, 0,
+                "{model}: {differ} nodes of the shipped table differ from the solved ones: \
+                 rewrite it with BEAM_WRITE_SPAN_TABLES=1 cargo test --release -p beam"
+            );
+        }
     }
 
     /// The SIMD span-solve loop gives the scalar loop's sums bit for bit, on every rule.
