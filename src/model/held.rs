@@ -227,7 +227,7 @@ impl ShapeModel for HeldModel {
 
     /// The crate's measured bound of the held rod (`elastica::held_displacement_bound_on`,
     /// split where its quadratic model is not trusted), times the free end's further
-    /// [`EXTRA_SAFETY`](super::elastica::EXTRA_SAFETY) (the crate validated it on spans
+    /// `EXTRA_SAFETY` of the free end (the crate validated it on spans
     /// 0.5 to 0.95 and `|phi| <= 0.8`; scenes go beyond); a motion with no equilibrium
     /// somewhere, or whose solves change branch, gets an infinite travel, so that it is
     /// never certified. The reach is the rod's length.
@@ -244,7 +244,7 @@ impl ShapeModel for HeldModel {
         super::elastica::rod_equilibrium(&self.solve(q)?)
     }
 
-    /// Both grippers, drawn [`GRIPPER_SHARE`] of the length deep and wide.
+    /// Both grippers, drawn `GRIPPER_SHARE` of the length deep and wide.
     fn grippers(&self, q: &Config) -> Option<[[Point; 4]; 2]> {
         Some(gripper_outlines(q, GRIPPER_SHARE * self.length))
     }

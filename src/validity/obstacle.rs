@@ -117,7 +117,7 @@ impl Obstacle {
 
 /// A usable polygon has at least 3 vertices, an area, and no edge meeting another except
 /// its neighbours at their shared vertex (nor folding back along them). `O(n log n)` for
-/// `n` vertices of any shape ([`intersecting_edges`], a sweep line).
+/// `n` vertices of any shape (a sweep line).
 ///
 /// # Errors
 /// [`PolygonFault::TooFewVertices`], [`PolygonFault::Degenerate`] (no area, or a repeated

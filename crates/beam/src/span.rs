@@ -291,6 +291,7 @@ const PHI_NODES: usize = 2 * PHI_STEPS + 5;
 impl SpanTable {
     /// The table solved afresh: about 12 800 span solves (7 ms). The shipped tables hold
     /// its bits.
+    #[cfg(test)]
     fn computed(model: BeamModel) -> SpanTable {
         let spans = (0..DELTA_NODES * PHI_NODES)
             .map(|k| {
@@ -303,7 +304,7 @@ impl SpanTable {
         SpanTable { spans }
     }
 
-    /// The shipped table of `model`: [`SpanTable::computed`]'s values, bit for bit, as
+    /// The shipped table of `model`: the solved table's values, bit for bit, as
     /// little-endian `f64`s in `span_tables/` (a test holds the two equal; it rewrites the
     /// files when run with `BEAM_WRITE_SPAN_TABLES=1`, after a change to the solve).
     fn shipped(model: BeamModel) -> SpanTable {
