@@ -227,10 +227,9 @@ impl ShapeModel for HeldModel {
 
     /// The crate's measured bound of the held rod (`elastica::held_displacement_bound_on`,
     /// split where its quadratic model is not trusted), times the free end's further
-    /// `EXTRA_SAFETY` of the free end (the crate validated it on spans
-    /// 0.5 to 0.95 and `|phi| <= 0.8`; scenes go beyond); a motion with no equilibrium
-    /// somewhere, or whose solves change branch, gets an infinite travel, so that it is
-    /// never certified. The reach is the rod's length.
+    /// `EXTRA_SAFETY` (the crate validated it on spans 0.5 to 0.95 and `|phi| <= 0.8`;
+    /// scenes go beyond); a motion with no equilibrium somewhere, or whose solves change
+    /// branch, has no bound, so that it is never certified. The reach is the rod's length.
     fn motion_bound(&self, a: &Config, b: &Config) -> Result<MotionBound, NoBound> {
         let pose = |q: &Config| [q.span, q.delta, q.phi];
         let travel = self.bound(pose(a), pose(b), 0).ok_or(NoBound::Motion)?;
