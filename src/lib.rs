@@ -9,6 +9,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
+//! | [`num`] | numbers in messages, in shortest round-trip form (a leaf: uses nothing) |
 //! | [`beam`] | the analytic beams: models, span solve, quadrature, sampling |
 //! | [`geometry`] | points, frames, angles, segment distances |
 //! | [`space`] | configurations, their ranges, and the configuration space |
@@ -38,6 +39,7 @@ pub mod beam;
 pub mod cli;
 pub mod geometry;
 pub mod model;
+pub mod num;
 pub mod output;
 pub mod planning;
 pub mod scene;

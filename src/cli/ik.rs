@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use super::CliError;
 use crate::model::{ModelKind, ObjectDescription, ObjectModel};
+use crate::num::Num;
 use crate::space::Config;
 
 /// Points the elastica is solved at (its branch following depends on the count; the
@@ -110,13 +111,19 @@ fn end_conditions(args: &IkArgs) -> Result<(f64, f64, String, Option<f64>), CliE
                 .into_iter()
                 .find(|(_, v)| !v.is_finite())
             {
-                return Err(error(&flags, format!("{name} is {v}: give finite numbers")));
+                return Err(error(
+                    &flags,
+                    format!("{name} is {}: give finite numbers", Num(v)),
+                ));
             }
             Ok((y, heading, flags, Some(x)))
         }
-        (None, Some(delta), Some(phi)) => {
-            Ok((delta, phi, format!("--delta {delta} --phi {phi}"), None))
-        }
+        (None, Some(delta), Some(phi)) => Ok((
+            delta,
+            phi,
+            format!("--delta {} --phi {}", Num(delta), Num(phi)),
+            None,
+        )),
         _ => Err(error(
             "--delta, --phi, --target",
             "give either --delta and --phi, or --target X,Y,HEADING",
@@ -127,12 +134,12 @@ fn end_conditions(args: &IkArgs) -> Result<(f64, f64, String, Option<f64>), CliE
 pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
     let limit = match args.joint_limit {
         None => None,
-        Some(b) if b > 0.0 && b <= std::f64::consts::PI => {
-            Some(JointLimit::symmetric(b).map_err(|e| error(&format!("--joint-limit {b}"), e))?)
-        }
+        Some(b) if b > 0.0 && b <= std::f64::consts::PI => Some(
+            JointLimit::symmetric(b).map_err(|e| error(&format!("--joint-limit {}", Num(b)), e))?,
+        ),
         Some(b) => {
             return Err(error(
-                &format!("--joint-limit {b}"),
+                &format!("--joint-limit {}", Num(b)),
                 "give the largest joint angle in radians, 0 < B <= pi",
             ));
         }
@@ -143,12 +150,15 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
         if x <= 0.0 {
             return Err(error(
                 &flags,
-                format!("X = {x}: the target must lie ahead of the base (X > 0)"),
+                format!(
+                    "X = {}: the target must lie ahead of the base (X > 0)",
+                    Num(x)
+                ),
             ));
         }
         length = x;
     }
-    let flags = format!("{flags} --length {length} --model {}", args.model);
+    let flags = format!("{flags} --length {} --model {}", Num(length), args.model);
     let shape_error = |e| CliError::ShapeFlags(flags.clone(), e);
     let model = ObjectModel::new(&ObjectDescription {
         extensible: args.extensible,
@@ -165,7 +175,13 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
         return Err(error(
             &flags,
             format!(
-                "out of reach: an object of length {length} ending at lateral position {delta} with tangent angle {phi} ends at x = {span}, not {x} (give X = {span}, or --extensible)"
+                "out of reach: an object of length {} ending at lateral position {} with tangent angle {} ends at x = {}, not {} (give X = {}, or --extensible)",
+                Num(length),
+                Num(delta),
+                Num(phi),
+                Num(span),
+                Num(x),
+                Num(span)
             ),
         ));
     }
@@ -178,7 +194,11 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
     };
     let fit_flags = match args.module_length {
         None => format!("{flags} --modules {}", args.modules),
-        Some(l) => format!("{flags} --modules {} --module-length {l}", args.modules),
+        Some(l) => format!(
+            "{flags} --modules {} --module-length {}",
+            args.modules,
+            Num(l)
+        ),
     };
     let fit = chainfit::fit_chain(&curve, args.modules as usize, options)
         .map_err(|e| error(&fit_flags, e))?;
@@ -191,7 +211,7 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
         eprintln!(
             "beamplan: {} joint(s) beyond the limit {} rad (the first: joint {}, angle {:.6})",
             violations.len(),
-            args.joint_limit.unwrap_or_default(),
+            Num(args.joint_limit.unwrap_or_default()),
             violations[0].joint,
             violations[0].angle
         );

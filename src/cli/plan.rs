@@ -5,6 +5,7 @@ use clap::Args;
 
 use super::CliError;
 use crate::model::ShapeModel;
+use crate::num::Num;
 use crate::output::path_file::{ObjectReport, PathFile, RobotReport, WaypointContact};
 use crate::output::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
 use crate::output::{Outputs, check_writable};
@@ -204,9 +205,10 @@ pub(super) fn range_for(scene: &Scene, range: f64) -> Result<f64, CliError> {
 fn reason(outcome: &Outcome, time_limit: f64) -> Option<String> {
     match outcome {
         Outcome::Solved => None,
-        Outcome::Unsolved(Stop::Deadline) => {
-            Some(format!("no path within the time limit of {time_limit} s"))
-        }
+        Outcome::Unsolved(Stop::Deadline) => Some(format!(
+            "no path within the time limit of {} s",
+            Num(time_limit)
+        )),
         Outcome::Unsolved(Stop::Budget) => Some("no path within the iteration budget".into()),
         Outcome::Uncertified(e) => Some(e.to_string()),
         Outcome::InvalidStart(why) => Some(format!("the start is invalid: {why}")),

@@ -12,6 +12,7 @@ use crate::model::{
     BRANCHES, Held, ModelKind, ObjectDescription, ObjectModel, ShapeError, ShapeModel, Stability,
     branch_named,
 };
+use crate::num::Num;
 use crate::space::Config;
 
 #[derive(Debug, Args)]
@@ -116,11 +117,16 @@ fn model_name<S: serde::Serializer>(model: &ModelKind, s: S) -> Result<S::Ok, S:
 
 pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
     let flags = |e: ShapeError| {
-        let span = args.span.map_or(String::new(), |s| format!(" --span {s}"));
+        let span = args
+            .span
+            .map_or(String::new(), |s| format!(" --span {}", Num(s)));
         CliError::ShapeFlags(
             format!(
                 "--length {}{span} --delta {} --phi {} --model {}",
-                args.length, args.delta, args.phi, args.model
+                Num(args.length),
+                Num(args.delta),
+                Num(args.phi),
+                args.model
             ),
             e,
         )

@@ -70,7 +70,7 @@ impl ObjectiveKind {
         match self {
             ObjectiveKind::PathLength => "length".into(),
             ObjectiveKind::Deformation => "deformation".into(),
-            ObjectiveKind::Weighted(w) => format!("weighted:{w}"),
+            ObjectiveKind::Weighted(w) => format!("weighted:{}", crate::num::Num(w)),
         }
     }
 }

@@ -2,20 +2,22 @@ use std::path::PathBuf;
 
 use thiserror::Error;
 
+use crate::num::Num;
+
 /// What is wrong with one value of a scene file (or of a command-line flag).
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum BadValue {
     /// A number that must be finite is not (the value).
-    #[error("must be a finite number, not {0}")]
+    #[error("must be a finite number, not {}", Num(*.0))]
     NonFinite(f64),
     /// A size that must be positive is not (the value).
-    #[error("must be greater than 0, not {0}")]
+    #[error("must be greater than 0, not {}", Num(*.0))]
     NotPositive(f64),
     /// A size that must not be negative is (the value).
-    #[error("must be at least 0, not {0}")]
+    #[error("must be at least 0, not {}", Num(*.0))]
     Negative(f64),
     /// A number below its least accepted value.
-    #[error("must be at least {min}, not {value}")]
+    #[error("must be at least {}, not {}", Num(*.min), Num(*.value))]
     TooSmall {
         /// The value.
         value: f64,
@@ -24,7 +26,8 @@ pub enum BadValue {
     },
     /// A coordinate or size beyond the accepted magnitude.
     #[error(
-        "{value} is beyond the accepted magnitude {limit:e}: rescale the scene so its coordinates and sizes stay within it"
+        "{} is beyond the accepted magnitude {limit:e}: rescale the scene so its coordinates and sizes stay within it",
+        Num(*.value)
     )]
     OutOfScale {
         /// The value.
@@ -51,11 +54,12 @@ pub enum BadValue {
         max: i64,
     },
     /// A range whose minimum exceeds its maximum.
-    #[error("a range [min, max] needs min <= max, not [{0}, {1}]")]
+    #[error("a range [min, max] needs min <= max, not [{}, {}]", Num(*.0), Num(*.1))]
     InvertedRange(f64, f64),
     /// Workspace bounds with no area (min x, min y, max x, max y).
     #[error(
-        "the bounds [[{0}, {1}], [{2}, {3}]] enclose no area: the max corner must exceed the min corner in x and y"
+        "the bounds [[{}, {}], [{}, {}]] enclose no area: the max corner must exceed the min corner in x and y",
+        Num(*.0), Num(*.1), Num(*.2), Num(*.3)
     )]
     EmptyBounds(f64, f64, f64, f64),
     /// A polygon that is not a usable obstacle.
@@ -65,7 +69,7 @@ pub enum BadValue {
     #[error("an obstacle needs exactly one of `circle`, `rectangle` or `polygon`, not {0}")]
     ShapeCount(usize),
     /// A value outside the range it must lie in.
-    #[error("{value} is outside the scene's {range} range [{min}, {max}]")]
+    #[error("{} is outside the scene's {range} range [{}, {}]", Num(*.value), Num(*.min), Num(*.max))]
     OutsideRange {
         /// The value.
         value: f64,

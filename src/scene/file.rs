@@ -18,6 +18,7 @@ use crate::model::{
     ContactObstacle, ContactShape, Held, ModelKind, ObjectDescription, ObjectModel, RobotSpec,
     ShapeError, ShapeModel, motion_bounds,
 };
+use crate::num::Num;
 use crate::planning::MotionCheck;
 use crate::space::{Config, ConfigSpace, Deformations, Interval, Workspace};
 use crate::validity::{Obstacle, ObstacleKind, Problem, check_simple_polygon};
@@ -423,14 +424,14 @@ fn object(
         let half_turn = std::f64::consts::FRAC_PI_2;
         let span_key = o.span.as_ref().map_or(0..0, |s| s.span());
         let outside = if span.min <= 0.0 {
-            let why = format!("span.min = {} is not above 0", span.min);
+            let why = format!("span.min = {} is not above 0", Num(span.min));
             Some(("object.span", span_key, why))
         } else {
             [phi.min, phi.max]
                 .iter()
                 .find(|v| v.abs() >= half_turn)
                 .map(|end| {
-                    let why = format!("|phi| = {} is not below pi/2", end.abs());
+                    let why = format!("|phi| = {} is not below pi/2", Num(end.abs()));
                     ("object.phi", o.phi.span(), why)
                 })
         };

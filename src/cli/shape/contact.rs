@@ -10,6 +10,7 @@ use crate::cli::CliError;
 use crate::geometry::Point;
 use crate::model::supports::{ContactError, ObstacleSide, Surface, on_supports, on_surface};
 use crate::model::{Equilibrium, ModelKind};
+use crate::num::Num;
 
 /// One support's contact state in the JSON.
 #[derive(Serialize)]
@@ -120,7 +121,9 @@ pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
     // another shows only when the shape is solved).
     let mut flags = format!(
         "--length {} --delta {} --phi {} {model_flags}",
-        args.length, args.delta, args.phi
+        Num(args.length),
+        Num(args.delta),
+        Num(args.phi)
     );
     for support in &args.support {
         flags += &format!(" --support {support}");
