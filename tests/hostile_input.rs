@@ -770,3 +770,62 @@ fn each_class_of_hostile_input_is_a_clear_error_or_a_safe_answer() {
     );
     out.untouched().unwrap();
 }
+
+/// The full device: every write to it fails with ENOSPC.
+fn full_device() -> std::fs::File {
+    std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap()
+}
+
+/// A failed write to standard output or standard error is exit 2, never a panic (101):
+/// with a message on standard error when only standard output failed.
+#[test]
+fn a_failed_stdout_write_exits_2_without_panic() {
+    use std::process::{Command, Stdio};
+    let beamplan = || Command::new(env!("CARGO_BIN_EXE_beamplan"));
+    for args in [
+        &["--help"][..],
+        &["--version"],
+        &["plan", "scenes/wall-gap.toml"],
+        &["check", "scenes/wall-gap.toml"],
+        &["shape", "--length", "1", "--delta", "0.1", "--phi", "0.2"],
+    ] {
+        let out = beamplan()
+            .args(args)
+            .stdout(full_device())
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("cannot write to standard output") && !err.contains("panicked"),
+            "{args:?}: {err}"
+        );
+    }
+    // Standard error full: the error message cannot be shown, the status still says 2.
+    for args in [
+        &["check", "missing.toml"][..],
+        &["plan", "missing.toml"],
+        &["render", "scenes/wall-gap.toml", "--svg", "/no/such/dir/x.svg"],
+        &["bench", "missing.toml"],
+        &["ik", "--modules", "0"],
+    ] {
+        let out = beamplan()
+            .args(args)
+            .stdout(Stdio::null())
+            .stderr(full_device())
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+    }
+    // A reader that stops early is not a failure.
+    let mut child = beamplan()
+        .args(["--help"])
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    assert_eq!(child.wait().unwrap().code(), Some(0));
+}

@@ -353,7 +353,9 @@ pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(|e| std::io::Error::other(e.to_string()))?;
+        .map_err(|e| {
+            CliError::Flags("--jobs".into(), format!("cannot start {jobs} threads: {e}"))
+        })?;
     // Drawn on stderr, and only when it is a terminal.
     let progress = ProgressBar::new(tasks.len() as u64).with_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} (about {eta} left)")
@@ -384,7 +386,8 @@ pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
             runs: &runs,
             summary: &summary,
         };
-        let mut text = serde_json::to_vec_pretty(&report).map_err(std::io::Error::from)?;
+        let mut text = serde_json::to_vec_pretty(&report)
+            .map_err(|e| CliError::Write(path.clone(), e.into()))?;
         text.push(b'\n');
         write_output(path, &text)?;
     }
@@ -399,16 +402,18 @@ pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
         last_seed
     )?;
     write!(out, "{}", table(&summary))?;
+    out.flush()?;
+    drop(out);
     let failures: usize = summary.iter().map(|s| s.recheck_failures).sum();
     if failures > 0 {
         for r in runs.iter().filter(|r| r.recheck == Some(false)) {
-            eprintln!(
+            super::note(format_args!(
                 "recheck failed: {} {} seed {}: {}",
                 r.scene,
                 r.planner,
                 r.seed,
                 r.recheck_error.as_deref().unwrap_or("")
-            );
+            ))?;
         }
         return Ok(ExitCode::from(1));
     }

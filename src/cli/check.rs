@@ -42,6 +42,8 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
             }
         }
     }
+    out.flush()?;
+    drop(out);
     match invalid {
         None => Ok(ExitCode::SUCCESS),
         Some((end, q, why)) => Err(CliError::InvalidEnd {

@@ -208,13 +208,13 @@ pub fn run(args: &IkArgs) -> Result<ExitCode, CliError> {
     if violations.is_empty() {
         Ok(ExitCode::SUCCESS)
     } else {
-        eprintln!(
+        super::note(format_args!(
             "beamplan: {} joint(s) beyond the limit {} rad (the first: joint {}, angle {:.6})",
             violations.len(),
             Num(args.joint_limit.unwrap_or_default()),
             violations[0].joint,
             violations[0].angle
-        );
+        ))?;
         Ok(ExitCode::from(1))
     }
 }
@@ -224,6 +224,7 @@ fn write(report: &IkReport, json: bool) -> Result<(), CliError> {
     if json {
         serde_json::to_writer(&mut out, report).map_err(std::io::Error::from)?;
         writeln!(out)?;
+        out.flush()?;
         return Ok(());
     }
     writeln!(
@@ -257,6 +258,7 @@ fn write(report: &IkReport, json: bool) -> Result<(), CliError> {
             .map_or(String::new(), |a| format!("{a:16.9}"));
         writeln!(out, "{i:>6} {x:16.9} {y:16.9} {angle}")?;
     }
+    out.flush()?;
     Ok(())
 }
 

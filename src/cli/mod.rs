@@ -32,9 +32,13 @@ pub enum CliError {
     /// A motion check that certifies, for a model that bounds no motion.
     #[error(transparent)]
     Uncertifiable(#[from] crate::planning::Uncertifiable),
-    /// Standard output or a file cannot be written.
-    #[error("cannot write the output: {0}")]
+    /// Standard output cannot be written (a reader that went away, a broken pipe, is not
+    /// a failure).
+    #[error("cannot write to standard output: {0}")]
     Output(#[from] std::io::Error),
+    /// Standard error cannot be written (the message cannot be shown either: exit 2).
+    #[error("cannot write to standard error: {0}")]
+    Stderr(std::io::Error),
     /// A flag's value that cannot be used.
     #[error("{0} {1}")]
     Flag(&'static str, crate::scene::BadValue),
@@ -139,13 +143,33 @@ fn quick_start() -> Result<ExitCode, CliError> {
     if rrd.exists() && !crate::output::recording::is_recording(rrd) {
         return Err(CliError::WouldOverwrite(rrd.to_path_buf()));
     }
-    eprintln!(
+    note(format_args!(
         "beamplan: planning the built-in scene {name} (see `beamplan --help` for the commands)"
-    );
+    ))?;
     plan::run_scene(
         &scene,
         &plan::PlanArgs::quick_start(std::path::Path::new(name), rrd),
     )
+}
+
+/// Writes `line` and a newline to standard output and flushes it: every failure is an
+/// error ([`CliError::Output`]), never a panic.
+fn say(line: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    writeln!(out, "{line}").and_then(|()| out.flush())?;
+    Ok(())
+}
+
+/// Writes `line` and a newline to standard error (notes and warnings): a failure is an
+/// error ([`CliError::Stderr`]), a reader that went away (a broken pipe) is not.
+fn note(line: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    use std::io::Write;
+    let mut err = std::io::stderr().lock();
+    match writeln!(err, "{line}").and_then(|()| err.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Stderr(e)),
+        _ => Ok(()),
+    }
 }
 
 /// Writes an output file atomically (an earlier file there survives any failure).
@@ -201,6 +225,11 @@ where
             code: 0,
             message: None,
         },
+        // Standard error is where the message would go: exit 2 without one.
+        Err(CliError::Stderr(_)) => Ended {
+            code: EXIT_BAD_INPUT,
+            message: None,
+        },
         Err(error) => Ended {
             code: EXIT_BAD_INPUT,
             message: Some(format!("error: {error}")),
@@ -217,17 +246,34 @@ fn code_of(code: ExitCode) -> u8 {
     }
 }
 
+/// Prints what a command ended with (help and version on standard output, an error
+/// message on standard error); returns the exit status. A failed write is never a panic:
+/// help or version that cannot be written is exit 2 with a message on standard error
+/// (a broken pipe is not a failure), and a message that cannot be written leaves the
+/// status as it was (2, silently).
+pub fn deliver(ended: &Ended) -> u8 {
+    use std::io::Write;
+    let Some(message) = &ended.message else {
+        return ended.code;
+    };
+    if ended.code == 0 {
+        let mut out = std::io::stdout().lock();
+        match out.write_all(message.as_bytes()).and_then(|()| out.flush()) {
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                let _ = writeln!(std::io::stderr().lock(), "error: {}", CliError::Output(e));
+                EXIT_BAD_INPUT
+            }
+            _ => 0,
+        }
+    } else {
+        let mut err = std::io::stderr().lock();
+        let _ = writeln!(err, "{}", message.trim_end()).and_then(|()| err.flush());
+        ended.code
+    }
+}
+
 /// The program: runs the command line, prints the error message, exits with the status.
 pub fn main() -> ExitCode {
     crate::output::staging::install_signal_cleanup();
-    let ended = run(std::env::args_os());
-    if let Some(message) = &ended.message {
-        if ended.code == 0 {
-            print!("{message}");
-        } else {
-            eprint!("{}", message.trim_end());
-            eprintln!();
-        }
-    }
-    ExitCode::from(ended.code)
+    ExitCode::from(deliver(&run(std::env::args_os())))
 }

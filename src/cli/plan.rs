@@ -161,12 +161,12 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
         );
     }
     let report = path_file(scene, &request, &planned);
-    let code = report_outcome(scene, &planned, &report);
     // A run that found no path (exit 1) has still produced its answer: its path file says
     // `solved: false` and why, as the contract's readers expect.
     let mut outputs = Outputs::default();
     if let Some(file) = &args.json {
-        let mut text = serde_json::to_vec_pretty(&report).map_err(std::io::Error::from)?;
+        let mut text = serde_json::to_vec_pretty(&report)
+            .map_err(|e| CliError::Write(file.clone(), e.into()))?;
         text.push(b'\n');
         outputs
             .stage(file, &text)
@@ -181,8 +181,11 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     outputs
         .commit()
         .map_err(|(file, e)| CliError::Write(file, e))?;
+    // Reported once the outputs are in place: a failure to write one is an error (exit 2),
+    // not a success line followed by an error.
+    let code = report_outcome(scene, &planned, &report)?;
     if let Some((_, file)) = recorded_file {
-        eprintln!("{}", how_to_open(&file));
+        super::note(format_args!("{}", how_to_open(&file)))?;
     }
     Ok(code)
 }
@@ -271,7 +274,11 @@ fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFil
 }
 
 /// Prints how the run ended; returns the exit status.
-fn report_outcome(scene: &Scene, planned: &Planned, report: &PathFile) -> ExitCode {
+fn report_outcome(
+    scene: &Scene,
+    planned: &Planned,
+    report: &PathFile,
+) -> Result<ExitCode, CliError> {
     let cut = if report.cut_short {
         " (the time limit cut the work short: the path is valid, but a run with more time may differ)"
     } else {
@@ -282,7 +289,7 @@ fn report_outcome(scene: &Scene, planned: &Planned, report: &PathFile) -> ExitCo
             Some(m) => format!("certified (least margin {m:.3e})"),
             None => "checked at the resolution only (discrete)".into(),
         };
-        println!(
+        super::say(format_args!(
             "{}: solved by {} (seed {}) in {:.3} s: {} waypoints ({} as the search found them), length {:.4}, energy {:.4}, {certified}; {} iterations, {} states and {} motions checked, graph of {}{cut}",
             scene.name,
             report.algorithm,
@@ -296,17 +303,17 @@ fn report_outcome(scene: &Scene, planned: &Planned, report: &PathFile) -> ExitCo
             report.states_checked,
             report.motions_checked,
             report.graph_size
-        );
-        ExitCode::SUCCESS
+        ))?;
+        Ok(ExitCode::SUCCESS)
     } else {
-        println!(
+        super::say(format_args!(
             "{}: {} found no certified path: {} ({} iterations, graph of {})",
             scene.name,
             report.algorithm,
             report.reason.as_deref().unwrap_or("unsolved"),
             report.iterations,
             report.graph_size
-        );
-        ExitCode::from(1)
+        ))?;
+        Ok(ExitCode::from(1))
     }
 }

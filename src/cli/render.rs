@@ -31,15 +31,18 @@ fn read_path(file: &PathBuf, scene: &Scene) -> Result<Option<Vec<Config>>, CliEr
     let text = std::fs::read_to_string(file).map_err(|e| bad(e.to_string()))?;
     let parsed: PathFile = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
     if parsed.scene != scene.name {
-        eprintln!(
+        super::note(format_args!(
             "warning: {} was planned on the scene '{}', not '{}'",
             file.display(),
             parsed.scene,
             scene.name
-        );
+        ))?;
     }
     if !parsed.solved {
-        eprintln!("warning: {} holds no path (solved: false)", file.display());
+        super::note(format_args!(
+            "warning: {} holds no path (solved: false)",
+            file.display()
+        ))?;
         return Ok(None);
     }
     let model = &scene.model;
@@ -79,6 +82,6 @@ pub fn run(args: &RenderArgs) -> Result<ExitCode, CliError> {
         },
     )?;
     write_output(&args.svg, svg.as_bytes())?;
-    eprintln!("picture: {}", args.svg.display());
+    super::note(format_args!("picture: {}", args.svg.display()))?;
     Ok(ExitCode::SUCCESS)
 }

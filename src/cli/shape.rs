@@ -188,6 +188,7 @@ pub fn run(args: &ShapeArgs) -> Result<ExitCode, CliError> {
     } else {
         print_report(&mut out, &report, spacing)?;
     }
+    out.flush()?;
     Ok(ExitCode::SUCCESS)
 }
 
