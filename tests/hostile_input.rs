@@ -163,7 +163,9 @@ fn names_a_place(error: &SceneError) -> bool {
     match error {
         SceneError::Invalid { key, line, .. } => !key.is_empty() && *line > 0,
         SceneError::Syntax { message, .. } => message.contains("line") || message.contains("key"),
-        SceneError::Read { .. } => false,
+        SceneError::Read { .. } | SceneError::NotRegular { .. } | SceneError::TooLarge { .. } => {
+            false
+        }
     }
 }
 
@@ -808,7 +810,12 @@ fn a_failed_stdout_write_exits_2_without_panic() {
     for args in [
         &["check", "missing.toml"][..],
         &["plan", "missing.toml"],
-        &["render", "scenes/wall-gap.toml", "--svg", "/no/such/dir/x.svg"],
+        &[
+            "render",
+            "scenes/wall-gap.toml",
+            "--svg",
+            "/no/such/dir/x.svg",
+        ],
         &["bench", "missing.toml"],
         &["ik", "--modules", "0"],
     ] {
@@ -828,4 +835,140 @@ fn a_failed_stdout_write_exits_2_without_panic() {
         .unwrap();
     drop(child.stdout.take());
     assert_eq!(child.wait().unwrap().code(), Some(0));
+}
+
+/// Runs `beamplan args` in a child process and waits for it, killing it (and failing)
+/// only if it is still running after two minutes: a watchdog against a run that blocks
+/// forever, far above any load's slowdown of a run that returns at once.
+fn beamplan_watched(args: &[&str]) -> (i32, String) {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_beamplan"))
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            let mut err = String::new();
+            std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut err).unwrap();
+            return (status.code().unwrap(), err);
+        }
+        if started.elapsed().as_secs() > 120 {
+            let _ = child.kill();
+            panic!("{args:?} still blocks after two minutes");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
+/// Creates a FIFO at `path`.
+fn mkfifo(path: &Path) {
+    use std::os::unix::ffi::OsStrExt;
+    let c = std::ffi::CString::new(path.as_os_str().as_bytes()).unwrap();
+    // SAFETY: a valid C string.
+    assert_eq!(
+        unsafe { libc::mkfifo(c.as_ptr(), 0o644) },
+        0,
+        "mkfifo {path:?}"
+    );
+}
+
+/// A scene or path file that is a FIFO with no writer is refused from its metadata, at
+/// once, instead of blocking on the open; so are a directory and a character device
+/// (`/dev/zero` would be read until memory runs out).
+#[test]
+fn a_fifo_scene_is_refused_without_blocking() {
+    let dir = scratch("hostile-fifo-input");
+    let fifo = dir.join("scene.toml");
+    mkfifo(&fifo);
+    let fifo = fifo.to_str().unwrap();
+    let link = dir.join("link.toml");
+    std::os::unix::fs::symlink(fifo, &link).unwrap();
+    let link = link.to_str().unwrap();
+    let svg = dir.join("out.svg");
+    let svg = svg.to_str().unwrap();
+    for (args, what) in [
+        (&["check", fifo][..], "a FIFO (named pipe)"),
+        (&["plan", fifo], "a FIFO (named pipe)"),
+        (&["bench", fifo, "--runs", "1"], "a FIFO (named pipe)"),
+        (&["check", link], "a FIFO (named pipe)"),
+        (&["render", fifo, "--svg", svg], "a FIFO (named pipe)"),
+        (&["check", "/dev/zero"], "a character device"),
+        (&["check", "/tmp"], "a directory"),
+    ] {
+        let (code, err) = beamplan_watched(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(
+            err.contains(&format!(
+                "cannot read the scene file {}: it is {what}, not a regular file",
+                args[1]
+            )),
+            "{args:?}: {err}"
+        );
+    }
+    let (code, err) = beamplan_watched(&[
+        "render",
+        "scenes/wall-gap.toml",
+        "--path",
+        fifo,
+        "--svg",
+        svg,
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains(&format!(
+            "cannot use the path file {fifo}: it is a FIFO (named pipe), not a regular file"
+        )),
+        "{err}"
+    );
+    assert!(!Path::new(svg).exists());
+}
+
+/// A scene or path file over the 64 MiB cap is refused from its size, before it is read
+/// (the file here is sparse: nothing is written to the disk).
+#[test]
+fn a_scene_over_the_size_cap_is_refused() {
+    let dir = scratch("hostile-size-cap");
+    let big = dir.join("big.toml");
+    let file = std::fs::File::create(&big).unwrap();
+    file.set_len(beamplan::scene::MAX_INPUT_BYTES + 1).unwrap();
+    let big = big.to_str().unwrap();
+    let ended = run_caught(&["beamplan".into(), "check".into(), big.into()]);
+    assert_eq!(ended.code, 2);
+    let message = ended.message.unwrap();
+    assert!(
+        message.contains(&format!(
+            "cannot read the scene file {big}: it is larger than the 67108864 bytes (64 MiB)"
+        )),
+        "{message}"
+    );
+    match Scene::load(Path::new(big)) {
+        Err(SceneError::TooLarge { size, cap, .. }) => {
+            assert_eq!((size, cap), (67108865, 67108864));
+        }
+        other => panic!("{other:?}"),
+    }
+    let svg = dir.join("out.svg").display().to_string();
+    let ended = run_caught(&[
+        "beamplan".into(),
+        "render".into(),
+        "scenes/wall-gap.toml".into(),
+        "--path".into(),
+        big.into(),
+        "--svg".into(),
+        svg.clone(),
+    ]);
+    assert_eq!(ended.code, 2);
+    assert!(ended.message.unwrap().contains(&format!(
+        "cannot use the path file {big}: it is larger than"
+    )),);
+    assert!(!Path::new(&svg).exists());
+    // At the cap, the file is read (and is not TOML: a syntax error, not a size error).
+    file.set_len(beamplan::scene::MAX_INPUT_BYTES).unwrap();
+    assert!(matches!(
+        Scene::load(Path::new(big)),
+        Err(SceneError::Syntax { .. })
+    ));
 }

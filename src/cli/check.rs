@@ -12,7 +12,7 @@ use crate::validity::ObstacleKind;
 
 #[derive(Debug, Args)]
 pub struct CheckArgs {
-    /// The scene file (TOML, see docs/SCENES.md).
+    /// The scene file (TOML, see docs/SCENES.md; a regular file of at most 64 MiB).
     scene: PathBuf,
 }
 

@@ -48,6 +48,10 @@ pub enum CliError {
     /// A path file that cannot be read or used.
     #[error("cannot use the path file {}: {}", .0.display(), .1)]
     PathFile(std::path::PathBuf, String),
+    /// A path file that is not read: missing, unreadable, not a regular file, or larger
+    /// than [`crate::scene::MAX_INPUT_BYTES`].
+    #[error("cannot use the path file {}: {}", .0.display(), .1)]
+    PathFileUnread(std::path::PathBuf, crate::scene::InputError),
     /// A recording that cannot be made or kept.
     #[error(transparent)]
     Recording(#[from] crate::output::recording::RecordingError),

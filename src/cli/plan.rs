@@ -18,7 +18,7 @@ use crate::space::Config;
 
 #[derive(Debug, Args)]
 pub struct PlanArgs {
-    /// The scene file (TOML, see docs/SCENES.md).
+    /// The scene file (TOML, see docs/SCENES.md; a regular file of at most 64 MiB).
     scene: PathBuf,
     /// The planner; overrides the scene's [planner] algorithm [default: rrt-connect].
     #[arg(long)]

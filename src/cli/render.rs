@@ -7,14 +7,15 @@ use super::{CliError, write_output};
 use crate::model::ShapeModel;
 use crate::output::path_file::PathFile;
 use crate::output::svg::{Style, render};
-use crate::scene::Scene;
+use crate::scene::{Scene, read_input};
 use crate::space::Config;
 
 #[derive(Debug, Args)]
 pub struct RenderArgs {
     /// The scene file (TOML).
     scene: PathBuf,
-    /// A path file written by `beamplan plan --json` for this scene.
+    /// A path file written by `beamplan plan --json` for this scene (a regular file of at
+    /// most 64 MiB).
     #[arg(long)]
     path: Option<PathBuf>,
     /// Write the picture here (SVG).
@@ -28,7 +29,7 @@ pub struct RenderArgs {
 /// Reads `file`'s waypoints; `None` for an unsolved run's file.
 fn read_path(file: &PathBuf, scene: &Scene) -> Result<Option<Vec<Config>>, CliError> {
     let bad = |reason: String| CliError::PathFile(file.clone(), reason);
-    let text = std::fs::read_to_string(file).map_err(|e| bad(e.to_string()))?;
+    let text = read_input(file).map_err(|e| CliError::PathFileUnread(file.clone(), e))?;
     let parsed: PathFile = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
     if parsed.scene != scene.name {
         super::note(format_args!(

@@ -2,6 +2,7 @@ use std::path::PathBuf;
 
 use thiserror::Error;
 
+use super::input::{FileKind, InputError};
 use crate::num::Num;
 
 /// What is wrong with one value of a scene file (or of a command-line flag).
@@ -200,6 +201,29 @@ pub enum SceneError {
         #[source]
         source: std::io::Error,
     },
+    /// The path names no regular file (a directory, a FIFO, a device, ...): refused from
+    /// its metadata, before it is opened.
+    #[error(
+        "cannot read the scene file {path}: it is {kind}, not a regular file; give the path of a scene file (TOML)"
+    )]
+    NotRegular {
+        /// The file.
+        path: PathBuf,
+        /// What it is.
+        kind: FileKind,
+    },
+    /// The file is larger than the cap on input files ([`super::MAX_INPUT_BYTES`]).
+    #[error(
+        "cannot read the scene file {path}: it is larger than the {cap} bytes (64 MiB) a scene file may have ({size} bytes or more)"
+    )]
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Its size, or what was read of it when the cap stopped the read.
+        size: u64,
+        /// The cap.
+        cap: u64,
+    },
     /// The TOML itself, a missing key, an unknown key or a wrong type (toml's message
     /// names the line, column and key).
     #[error("{path}: {message}")]
@@ -223,4 +247,16 @@ pub enum SceneError {
         /// What is wrong with it.
         problem: Box<BadValue>,
     },
+}
+
+impl SceneError {
+    /// The error of reading the scene file `path`.
+    pub fn unread(path: &std::path::Path, error: InputError) -> SceneError {
+        let path = path.to_path_buf();
+        match error {
+            InputError::Io(source) => SceneError::Read { path, source },
+            InputError::NotRegular(kind) => SceneError::NotRegular { path, kind },
+            InputError::TooLarge { size, cap } => SceneError::TooLarge { path, size, cap },
+        }
+    }
 }

@@ -4,11 +4,13 @@
 
 mod error;
 mod file;
+mod input;
 
 use std::path::{Path, PathBuf};
 
 pub use error::{BadValue, SceneError};
 pub use file::limits;
+pub use input::{FileKind, InputError, MAX_INPUT_BYTES, read_input};
 
 use crate::model::{ObjectDescription, ObjectModel};
 use crate::planning::{
@@ -69,16 +71,15 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// Reads and validates a scene file.
+    /// Reads and validates a scene file: a regular file (symbolic links followed) of at
+    /// most [`MAX_INPUT_BYTES`] ([`read_input`]).
     ///
     /// # Errors
     /// [`SceneError`] naming the file, and where known the line, column and key, with
-    /// what is wrong.
+    /// what is wrong: [`SceneError::NotRegular`] and [`SceneError::TooLarge`] before
+    /// anything is read.
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = read_input(path).map_err(|e| SceneError::unread(path, e))?;
         Scene::parse(path, &text)
     }
 
