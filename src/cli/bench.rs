@@ -9,8 +9,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::{CliError, write_output};
-use crate::output::check_writable;
+use super::CliError;
+use crate::output::{Outputs, prepare};
 use crate::planning::{Algorithm, MotionCheck, Outcome, PlanRequest, plan};
 use crate::scene::{BadValue, Scene};
 
@@ -36,10 +36,12 @@ pub struct BenchArgs {
     /// Seconds per run; overrides each scene's.
     #[arg(long, allow_hyphen_values = true)]
     time_limit: Option<f64>,
-    /// Write one row per run here (CSV).
+    /// Write one row per run here (CSV). (A regular file is replaced atomically, a
+    /// character device written in place, a symbolic link followed; anything else, a
+    /// scene or the other output's file is refused before any work.)
     #[arg(long)]
     csv: Option<PathBuf>,
-    /// Write the runs and the summary here (JSON).
+    /// Write the runs and the summary here (JSON; the same rules as --csv).
     #[arg(long)]
     json: Option<PathBuf>,
     /// Runs at once (1 to 256) [default: one per core]. Each run is deterministic either
@@ -309,15 +311,27 @@ pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
         .map(BadValue::positive)
         .transpose()
         .map_err(|p| CliError::Flag("--time-limit", p))?;
+    // A long benchmark should not end in an unwritable output: checked before any work.
+    let flagged: Vec<(&'static str, &std::path::Path)> = [
+        ("--csv", args.csv.as_deref()),
+        ("--json", args.json.as_deref()),
+    ]
+    .into_iter()
+    .filter_map(|(flag, path)| path.map(|p| (flag, p)))
+    .collect();
+    let inputs: Vec<(&'static str, &std::path::Path)> = args
+        .scenes
+        .iter()
+        .map(|p| ("the scene", p.as_path()))
+        .collect();
+    let mut files = prepare(&flagged, &inputs)?.into_iter();
+    let csv_file = args.csv.as_ref().and_then(|_| files.next());
+    let json_file = args.json.as_ref().and_then(|_| files.next());
     let scenes = args
         .scenes
         .iter()
         .map(|p| Scene::load(p))
         .collect::<Result<Vec<_>, _>>()?;
-    // A long benchmark should not end in an unwritable output: check the directories now.
-    for path in args.csv.iter().chain(&args.json) {
-        check_writable(path).map_err(|e| CliError::Write(path.clone(), e))?;
-    }
     let last_seed = args.seed.checked_add(args.runs - 1).ok_or(CliError::Flag(
         "--seed",
         BadValue::SeedOverflow {
@@ -373,10 +387,12 @@ pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
     })?;
     progress.finish_and_clear();
     let summary = summarise(&runs);
-    if let Some(path) = &args.csv {
-        write_output(path, csv(&runs).as_bytes())?;
+    // Both files are committed together.
+    let mut staged = Outputs::default();
+    if let Some(file) = &csv_file {
+        staged.stage(file, csv(&runs).as_bytes())?;
     }
-    if let Some(path) = &args.json {
+    if let Some(file) = &json_file {
         let report = Report {
             runs_per_pair: args.runs,
             first_seed: args.seed,
@@ -387,10 +403,11 @@ pub fn run(args: &BenchArgs) -> Result<ExitCode, CliError> {
             summary: &summary,
         };
         let mut text = serde_json::to_vec_pretty(&report)
-            .map_err(|e| CliError::Write(path.clone(), e.into()))?;
+            .map_err(|e| CliError::Write(file.path().to_path_buf(), e.into()))?;
         text.push(b'\n');
-        write_output(path, &text)?;
+        staged.stage(file, &text)?;
     }
+    staged.commit()?;
     use std::io::Write;
     let mut out = std::io::stdout().lock();
     writeln!(

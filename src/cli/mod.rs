@@ -45,6 +45,13 @@ pub enum CliError {
     /// An output file that cannot be written (the earlier file is untouched).
     #[error("cannot write {}: {}; any earlier file there is untouched", .0.display(), .1)]
     Write(std::path::PathBuf, std::io::Error),
+    /// An output refused before any work: what stands at its path, or it names an input
+    /// or another output.
+    #[error(transparent)]
+    OutputPath(#[from] crate::output::OutputError),
+    /// An output that could not be written into place.
+    #[error(transparent)]
+    Commit(#[from] crate::output::CommitError),
     /// A path file that cannot be read or used.
     #[error("cannot use the path file {}: {}", .0.display(), .1)]
     PathFile(std::path::PathBuf, String),
@@ -142,18 +149,20 @@ pub const QUICK_START_RECORDING: &str = "beamplan-wall-gap.rrd";
 /// an earlier recording but never another kind of file.
 fn quick_start() -> Result<ExitCode, CliError> {
     let (name, text) = DEFAULT_SCENE;
-    let scene = crate::scene::Scene::parse(std::path::Path::new(name), text)?;
     let rrd = std::path::Path::new(QUICK_START_RECORDING);
-    if rrd.exists() && !crate::output::recording::is_recording(rrd) {
+    let args = plan::PlanArgs::quick_start(std::path::Path::new(name), rrd);
+    let outputs = args.outputs(&[])?;
+    if let Some(file) = &outputs.rrd
+        && file.replaces_a_file()
+        && !crate::output::recording::is_recording(file.target())
+    {
         return Err(CliError::WouldOverwrite(rrd.to_path_buf()));
     }
+    let scene = crate::scene::Scene::parse(std::path::Path::new(name), text)?;
     note(format_args!(
         "beamplan: planning the built-in scene {name} (see `beamplan --help` for the commands)"
     ))?;
-    plan::run_scene(
-        &scene,
-        &plan::PlanArgs::quick_start(std::path::Path::new(name), rrd),
-    )
+    plan::run_scene(&scene, &args, outputs)
 }
 
 /// Writes `line` and a newline to standard output and flushes it: every failure is an
@@ -176,9 +185,15 @@ fn note(line: std::fmt::Arguments<'_>) -> Result<(), CliError> {
     }
 }
 
-/// Writes an output file atomically (an earlier file there survives any failure).
-fn write_output(path: &std::path::Path, bytes: &[u8]) -> Result<(), CliError> {
-    crate::output::write_atomically(path, bytes).map_err(|e| CliError::Write(path.to_path_buf(), e))
+/// The one output file of a command (`flag`, `path`), refused before any work as
+/// [`crate::output::prepare`] says, `inputs` being the command's input files.
+fn one_output(
+    flag: &'static str,
+    path: &std::path::Path,
+    inputs: &[(&'static str, &std::path::Path)],
+) -> Result<crate::output::OutputFile, CliError> {
+    let mut files = crate::output::prepare(&[(flag, path)], inputs)?;
+    Ok(files.remove(0))
 }
 
 /// What a command ended with: its exit status, and the error message it prints (if any).

@@ -8,7 +8,7 @@ use crate::model::ShapeModel;
 use crate::num::Num;
 use crate::output::path_file::{ObjectReport, PathFile, RobotReport, WaypointContact};
 use crate::output::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
-use crate::output::{Outputs, check_writable};
+use crate::output::{OutputFile, Outputs, Placement, prepare};
 use crate::planning::{
     Algorithm, MotionCheck, ObjectiveKind, Outcome, PlanRequest, Planned, SearchObserver, Stop,
     plan,
@@ -33,11 +33,13 @@ pub struct PlanArgs {
     /// How motions are checked; overrides the scene's [planner] motion_check [default: lazy].
     #[arg(long)]
     motion_check: Option<MotionCheck>,
-    /// Write the path file (JSON) here.
+    /// Write the path file (JSON) here. (A regular file is replaced atomically, a
+    /// character device written in place, a symbolic link followed; anything else, the
+    /// scene or another output's file is refused before any work.)
     #[arg(long)]
     json: Option<PathBuf>,
     /// Write a Rerun recording of the scene, the search and the solution here (open it
-    /// with `rerun FILE`).
+    /// with `rerun FILE`; the same rules as --json).
     #[arg(long, value_name = "FILE")]
     rrd: Option<PathBuf>,
     /// Stream the recording to a new Rerun viewer (`rerun` must be on PATH).
@@ -88,14 +90,48 @@ impl PlanArgs {
     }
 }
 
-pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
-    run_scene(&Scene::load(&args.scene)?, args)
+/// The output files of a run, as [`prepare`] decided them.
+#[derive(Debug, Default)]
+pub struct PlanOutputs {
+    /// `--json`.
+    pub json: Option<OutputFile>,
+    /// `--rrd` (or the quick start's recording).
+    pub rrd: Option<OutputFile>,
 }
 
-/// Plans `scene` (already loaded) as `args` say. Its outputs (path file, recording) are
-/// committed together, and only when the run produced them (exit 0 or 1): an invalid
-/// start or goal, or any failure (exit 2), leaves earlier files untouched.
-pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
+impl PlanArgs {
+    /// The run's output files, refused before any work when what stands at a path cannot
+    /// be written, when one names one of `inputs` or both name one file.
+    pub fn outputs(&self, inputs: &[(&'static str, &Path)]) -> Result<PlanOutputs, CliError> {
+        let flagged: Vec<(&'static str, &Path)> = [
+            ("--json", self.json.as_deref()),
+            ("--rrd", self.rrd.as_deref()),
+        ]
+        .into_iter()
+        .filter_map(|(flag, path)| path.map(|p| (flag, p)))
+        .collect();
+        let mut files = prepare(&flagged, inputs)?.into_iter();
+        Ok(PlanOutputs {
+            json: self.json.as_ref().and_then(|_| files.next()),
+            rrd: self.rrd.as_ref().and_then(|_| files.next()),
+        })
+    }
+}
+
+pub fn run(args: &PlanArgs) -> Result<ExitCode, CliError> {
+    let outputs = args.outputs(&[("the scene", &args.scene)])?;
+    run_scene(&Scene::load(&args.scene)?, args, outputs)
+}
+
+/// Plans `scene` (already loaded) as `args` say, into `outputs` (from
+/// [`PlanArgs::outputs`]). Its outputs (path file, recording) are committed together, and
+/// only when the run produced them (exit 0 or 1): an invalid start or goal, or any
+/// failure (exit 2), leaves earlier files untouched.
+pub fn run_scene(
+    scene: &Scene,
+    args: &PlanArgs,
+    outputs: PlanOutputs,
+) -> Result<ExitCode, CliError> {
     let time_limit = match args.time_limit {
         None => scene.planner.time_limit,
         Some(t) => BadValue::positive(t).map_err(|p| CliError::Flag("--time-limit", p))?,
@@ -117,12 +153,9 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
             "draws into a recording: give --rrd FILE, --spawn or --connect too".into(),
         ));
     }
-    for file in args.json.iter().chain(&args.rrd) {
-        check_writable(file).map_err(|e| CliError::Write(file.clone(), e))?;
-    }
     let model = &scene.model;
     let recording = Recording::open(&Destinations {
-        file: args.rrd.clone(),
+        file: outputs.rrd.clone(),
         spawn: args.spawn,
         connect: args.connect.clone(),
     })?;
@@ -163,29 +196,28 @@ pub fn run_scene(scene: &Scene, args: &PlanArgs) -> Result<ExitCode, CliError> {
     let report = path_file(scene, &request, &planned);
     // A run that found no path (exit 1) has still produced its answer: its path file says
     // `solved: false` and why, as the contract's readers expect.
-    let mut outputs = Outputs::default();
-    if let Some(file) = &args.json {
+    let mut staged = Outputs::default();
+    if let Some(file) = &outputs.json {
         let mut text = serde_json::to_vec_pretty(&report)
-            .map_err(|e| CliError::Write(file.clone(), e.into()))?;
+            .map_err(|e| CliError::Write(file.path().to_path_buf(), e.into()))?;
         text.push(b'\n');
-        outputs
-            .stage(file, &text)
-            .map_err(|e| CliError::Write(file.clone(), e))?;
+        staged.stage(file, &text)?;
     }
     // The recording is finished before the outcome is reported, so a failure to write it
     // is reported (exit 2) instead of a success with a missing file.
     let recorded_file = recording.finish()?;
-    if let Some((temporary, target)) = &recorded_file {
-        outputs.adopt(temporary.clone(), target);
+    if let Some((temporary, file)) = &recorded_file {
+        staged.adopt(temporary.clone(), file);
     }
-    outputs
-        .commit()
-        .map_err(|(file, e)| CliError::Write(file, e))?;
+    staged.commit()?;
     // Reported once the outputs are in place: a failure to write one is an error (exit 2),
     // not a success line followed by an error.
     let code = report_outcome(scene, &planned, &report)?;
-    if let Some((_, file)) = recorded_file {
-        super::note(format_args!("{}", how_to_open(&file)))?;
+    // A device's recording (written in place) is not a file to open later.
+    if let Some((_, file)) = recorded_file
+        && file.placement() == Placement::Replace
+    {
+        super::note(format_args!("{}", how_to_open(file.path())))?;
     }
     Ok(code)
 }

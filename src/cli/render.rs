@@ -3,7 +3,7 @@ use std::process::ExitCode;
 
 use clap::Args;
 
-use super::{CliError, write_output};
+use super::CliError;
 use crate::model::ShapeModel;
 use crate::output::path_file::PathFile;
 use crate::output::svg::{Style, render};
@@ -18,7 +18,9 @@ pub struct RenderArgs {
     /// most 64 MiB).
     #[arg(long)]
     path: Option<PathBuf>,
-    /// Write the picture here (SVG).
+    /// Write the picture here (SVG). (A regular file is replaced atomically, a character
+    /// device written in place, a symbolic link followed; anything else, the scene or the
+    /// path file is refused before any work.)
     #[arg(long, value_name = "OUT")]
     svg: PathBuf,
     /// Ghosted curves drawn along the path (0 to 1000).
@@ -70,6 +72,9 @@ fn read_path(file: &PathBuf, scene: &Scene) -> Result<Option<Vec<Config>>, CliEr
 }
 
 pub fn run(args: &RenderArgs) -> Result<ExitCode, CliError> {
+    let mut inputs = vec![("the scene", args.scene.as_path())];
+    inputs.extend(args.path.as_deref().map(|p| ("the path file", p)));
+    let svg_file = super::one_output("--svg", &args.svg, &inputs)?;
     let scene = Scene::load(&args.scene)?;
     let path = match &args.path {
         Some(file) => read_path(file, &scene)?,
@@ -82,7 +87,7 @@ pub fn run(args: &RenderArgs) -> Result<ExitCode, CliError> {
             ghosts: args.ghosts as usize,
         },
     )?;
-    write_output(&args.svg, svg.as_bytes())?;
+    crate::output::write_output(&svg_file, svg.as_bytes())?;
     super::note(format_args!("picture: {}", args.svg.display()))?;
     Ok(ExitCode::SUCCESS)
 }

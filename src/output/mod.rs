@@ -7,4 +7,6 @@ pub mod recording;
 pub mod staging;
 pub mod svg;
 
-pub use staging::{Outputs, check_writable, write_atomically};
+pub use staging::{
+    CommitError, OutputError, OutputFile, Outputs, Placement, classify, prepare, write_output,
+};

@@ -15,7 +15,7 @@ use rerun::{RecordingStream, RecordingStreamBuilder};
 
 pub use log::{PlanLog, SearchRecorder, entity};
 
-use super::staging::{register_temporary, release_temporary, temporary_path};
+use super::staging::{OutputFile, register_temporary, release_temporary};
 
 /// Application id under which every beamplan recording is filed in the viewer.
 pub const APPLICATION_ID: &str = "beamplan";
@@ -54,6 +54,9 @@ pub enum RecordingError {
         /// Why.
         reason: String,
     },
+    /// The recording's file is refused (what stands at its path, or its directory).
+    #[error(transparent)]
+    Output(#[from] super::OutputError),
     #[error(
         "cannot finish the recording {path}: {reason}; the previous file, if any, is untouched"
     )]
@@ -69,8 +72,9 @@ pub enum RecordingError {
 /// Where a recording goes: any of a file, a viewer spawned for it, a running viewer.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Destinations {
-    /// A file to write the recording to (atomically).
-    pub file: Option<PathBuf>,
+    /// A file to write the recording to (atomically, or in place into a device), as
+    /// [`super::prepare`] decided it.
+    pub file: Option<OutputFile>,
     /// Whether to start a viewer and stream to it.
     pub spawn: bool,
     /// A viewer's gRPC proxy address, e.g. [`DEFAULT_VIEWER_URL`].
@@ -84,22 +88,25 @@ impl Destinations {
     }
 }
 
-/// A recording in progress. A file is written beside its path and moved into place only
-/// by [`Recording::finish`], so that an interrupted or failed run never leaves a
-/// truncated `.rrd` where an earlier good one was.
+/// A recording in progress. A file is written to a temporary file (beside its path, or
+/// for a device in the system's temporary directory) and moved or copied into place only
+/// when committed ([`Recording::finish`], [`super::Outputs::adopt`]), so that an
+/// interrupted or failed run never leaves a truncated `.rrd` where an earlier good one
+/// was, and never renames a file over a device.
 pub struct Recording {
     stream: RecordingStream,
-    file: Option<(PathBuf, PathBuf)>,
+    file: Option<(PathBuf, OutputFile)>,
 }
 
 impl Recording {
-    /// A recording to a file only.
+    /// A recording to a file only (as [`super::classify`] says what stands there).
     ///
     /// # Errors
-    /// [`RecordingError::Create`] when the file cannot be created.
+    /// [`RecordingError::Output`] when the path is refused, [`RecordingError::Create`] when
+    /// the file cannot be created.
     pub fn create(path: &Path) -> Result<Recording, RecordingError> {
         Recording::open(&Destinations {
-            file: Some(path.to_path_buf()),
+            file: Some(super::classify("the recording", path)?),
             ..Destinations::default()
         })
     }
@@ -129,13 +136,14 @@ impl Recording {
         let file = to
             .file
             .as_ref()
-            .map(|path| (temporary_path(path), path.clone()));
-        if let Some((temporary, path)) = &file {
+            .map(|output| (output.temporary(), output.clone()));
+        if let Some((temporary, output)) = &file {
             register_temporary(temporary);
             let sink = FileSink::new(temporary).map_err(|e| {
                 let _ = std::fs::remove_file(temporary);
+                release_temporary(temporary);
                 RecordingError::Create {
-                    path: path.clone(),
+                    path: output.path().to_path_buf(),
                     reason: e.to_string(),
                 }
             })?;
@@ -152,26 +160,30 @@ impl Recording {
         &self.stream
     }
 
-    /// Flushes everything; returns the file's `(temporary, target)` paths, if any, for the
-    /// caller to commit with the run's other outputs ([`super::Outputs::adopt`]).
+    /// Flushes everything; returns the file's temporary path and its output, if any, for
+    /// the caller to commit with the run's other outputs ([`super::Outputs::adopt`]).
     ///
     /// # Errors
     /// [`RecordingError::Finish`] when flushing fails (the temporary file is removed).
-    pub fn finish(mut self) -> Result<Option<(PathBuf, PathBuf)>, RecordingError> {
+    pub fn finish(mut self) -> Result<Option<(PathBuf, OutputFile)>, RecordingError> {
         let flushed = self.stream.flush_blocking().map_err(|e| e.to_string());
         // Dropping the stream closes the file (and writes its footer).
         drop(std::mem::replace(
             &mut self.stream,
             RecordingStream::disabled(),
         ));
-        let Some((temporary, path)) = self.file.take() else {
+        let Some((temporary, output)) = self.file.take() else {
             return Ok(None);
         };
         match flushed {
-            Ok(()) => Ok(Some((temporary, path))),
+            Ok(()) => Ok(Some((temporary, output))),
             Err(reason) => {
                 let _ = std::fs::remove_file(&temporary);
-                Err(RecordingError::Finish { path, reason })
+                release_temporary(&temporary);
+                Err(RecordingError::Finish {
+                    path: output.path().to_path_buf(),
+                    reason,
+                })
             }
         }
     }
@@ -182,17 +194,18 @@ impl Recording {
     /// # Errors
     /// As [`Recording::finish`], or the rename.
     pub fn finish_alone(self) -> Result<Option<PathBuf>, RecordingError> {
-        let Some((temporary, path)) = self.finish()? else {
+        let Some((temporary, output)) = self.finish()? else {
             return Ok(None);
         };
         let mut outputs = super::Outputs::default();
-        outputs.adopt(temporary, &path);
+        outputs.adopt(temporary, &output);
         outputs
             .commit()
-            .map(|()| Some(path))
-            .map_err(|(path, e)| RecordingError::Finish {
-                path,
-                reason: e.to_string(),
+            .map(|()| Some(output.path().to_path_buf()))
+            .map_err(|e| RecordingError::Finish {
+                path: output.path().to_path_buf(),
+                reason: std::error::Error::source(&e)
+                    .map_or_else(|| e.to_string(), ToString::to_string),
             })
     }
 }
