@@ -147,3 +147,87 @@ fn render_draws_a_planned_path_file_and_rejects_bad_ones() {
         assert_eq!(std::fs::read_to_string(dir.join("out.svg")).unwrap(), svg);
     }
 }
+
+/// A contact path whose motion crosses a state with no resting shape (between two
+/// waypoints that have one) is refused with a message naming the path file, the motion
+/// and where along it; nothing is written.
+#[test]
+fn a_path_crossing_a_state_without_a_shape_names_the_file_and_the_motion() {
+    let dir = scratch("render-no-shape");
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/peg-drape.toml");
+    let scene = scene.to_str().unwrap();
+    // Both ends rest on (or clear) the peg; in between, around x = 2.1, the curve can
+    // rest on no point of the peg's outline.
+    std::fs::write(
+        dir.join("across.json"),
+        r#"{"scene": "peg-drape", "solved": true, "waypoints": [
+            [0.15, 1.75, 0.0, 0.1, 0.3],
+            [1.992, 0.931, 0.335, -0.091, 0.489],
+            [2.392, 0.931, 0.335, -0.091, 0.489]]}"#,
+    )
+    .unwrap();
+    let (code, err) = beamplan_in(
+        &dir,
+        &["render", scene, "--path", "across.json", "--svg", "out.svg"],
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("cannot use the path file across.json: motion 1 (waypoint 1 to 2) at t = ")
+            && err.contains(
+                "has no shape for this object: the object cannot rest on contact obstacle 2"
+            ),
+        "{err}"
+    );
+    assert!(!dir.join("out.svg").exists());
+}
+
+/// `render --time-limit S` bounds the command: a path of 100 000 held waypoints (each a
+/// held elastica's solve) is cut at once by a limit far below one solve, exit 1 with a
+/// message naming the flag, and nothing is written; a bad limit is exit 2.
+#[test]
+fn render_stops_at_its_time_limit() {
+    let dir = scratch("render-time-limit");
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/parallel-grippers.toml");
+    let scene = scene.to_str().unwrap();
+    let waypoint = "[0.75, 0.35, 0.0, 0.9, 0.0, 0.0]";
+    let waypoints = vec![waypoint; 100_000].join(",");
+    std::fs::write(
+        dir.join("held.json"),
+        format!(r#"{{"scene": "parallel-grippers", "solved": true, "waypoints": [{waypoints}]}}"#),
+    )
+    .unwrap();
+    let (code, err) = beamplan_in(
+        &dir,
+        &[
+            "render",
+            scene,
+            "--path",
+            "held.json",
+            "--svg",
+            "out.svg",
+            "--time-limit",
+            "1e-9",
+        ],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("the time limit of 1e-9 s (--time-limit) passed after checking")
+            && err.contains("nothing was written"),
+        "{err}"
+    );
+    assert!(!dir.join("out.svg").exists());
+    for bad in ["0", "-1", "nan"] {
+        let (code, err) = beamplan_in(
+            &dir,
+            &["render", scene, "--svg", "out.svg", "--time-limit", bad],
+        );
+        assert_eq!(code, 2, "{bad}: {err}");
+        assert!(err.contains("--time-limit"), "{bad}: {err}");
+    }
+    // A limit too long for the clock is no limit.
+    let (code, err) = beamplan_in(
+        &dir,
+        &["render", scene, "--svg", "out.svg", "--time-limit", "1e308"],
+    );
+    assert_eq!(code, 0, "{err}");
+}

@@ -55,6 +55,12 @@ pub enum CliError {
     /// A path file that cannot be read or used.
     #[error("cannot use the path file {}: {}", .0.display(), .1)]
     PathFile(std::path::PathBuf, String),
+    /// A path file with a state that cannot be drawn (which motion, where along it).
+    #[error("cannot use the path file {}: {}", .0.display(), .1)]
+    PathFileRender(std::path::PathBuf, crate::output::svg::RenderError),
+    /// A scene whose start or goal cannot be drawn.
+    #[error("{}: {}", .0.display(), .1)]
+    SceneRender(std::path::PathBuf, crate::output::svg::RenderError),
     /// A path file that is not read: missing, unreadable, not a regular file, or larger
     /// than [`crate::scene::MAX_INPUT_BYTES`].
     #[error("cannot use the path file {}: {}", .0.display(), .1)]
@@ -106,7 +112,8 @@ enum Command {
     /// Benchmark planners on scenes over many seeds, rechecking every path (exit 0, or 1
     /// when a path fails its recheck).
     Bench(bench::BenchArgs),
-    /// Draw a scene, and a planned path, as an SVG picture.
+    /// Draw a scene, and a planned path, as an SVG picture (exit 0, 1 when the time limit
+    /// passes first, 2 bad input).
     Render(render::RenderArgs),
     /// Load a scene, describe it, and check its start and goal (exit 0 valid, 2 not).
     Check(check::CheckArgs),
