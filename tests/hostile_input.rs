@@ -1702,3 +1702,69 @@ fn stale_temporaries_of_dead_processes_are_removed() {
     );
     assert!(mine.exists());
 }
+
+/// Numbers a user gave (or that follow from them) are echoed in messages in shortest
+/// round-trip form, with an exponent when very large or very small: `1e308`, not 309
+/// digits.
+#[test]
+fn numbers_in_messages_print_in_shortest_round_trip_form() {
+    let dir = scratch("hostile-number-form");
+    let write = |name: &str, from: &str, to: &str| {
+        let text = std::fs::read_to_string("scenes/wall-gap.toml").unwrap();
+        let path = dir.join(name);
+        std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
+        path.display().to_string()
+    };
+    let radius = write("radius.toml", "radius = 0.01", "radius = -1e308");
+    let resolution = write(
+        "resolution.toml",
+        "resolution = 0.01",
+        "resolution = 1e-300",
+    );
+    for (args, needle) in [
+        (
+            vec!["plan", "scenes/wall-gap.toml", "--time-limit", "-1e308"],
+            "--time-limit must be greater than 0, not -1e308",
+        ),
+        (
+            vec!["plan", "scenes/wall-gap.toml", "--range", "1e-300"],
+            "--range must be at least 0.01, not 1e-300",
+        ),
+        (
+            vec!["shape", "--length", "1e308", "--delta", "0", "--phi", "0"],
+            "--length 1e308 --delta 0 --phi 0 --model koh-liu",
+        ),
+        (
+            vec![
+                "ik",
+                "--modules",
+                "3",
+                "--delta",
+                "0.1",
+                "--phi",
+                "0.1",
+                "--joint-limit",
+                "1e300",
+            ],
+            "--joint-limit 1e300: give the largest joint angle",
+        ),
+        (
+            vec!["ik", "--modules", "3", "--target", "1e300,0,0"],
+            "ends at x = 1, not 1e300 (give X = 1, or --extensible)",
+        ),
+        (
+            vec!["check", &radius],
+            "`object.radius` -1e308 is beyond the accepted magnitude 1e9",
+        ),
+        (
+            vec!["check", &resolution],
+            "`planner.resolution` 1e-300 is outside the scene's resolution (1e-6 to 1 object length) range [1e-6, 1]",
+        ),
+    ] {
+        let ended = cli(&args);
+        let message = ended.message.unwrap_or_default();
+        assert_eq!(ended.code, 2, "{args:?}: {message}");
+        assert!(message.contains(needle), "{args:?}: {message}");
+        assert!(!message.contains("0000000000"), "{args:?}: {message}");
+    }
+}
