@@ -6,8 +6,8 @@ mod common;
 use beamplan::model::Held;
 use beamplan::planning::{Algorithm, MotionCheck, ObjectiveKind};
 use beamplan::planning::{
-    AnyPlanner, Objective, Outcome, PlanRequest, Planned, Prm, Query, Stop, Termination,
-    default_step, solve,
+    AnyPlanner, Objective, Outcome, PlanRequest, Planned, Query, Stop, Termination, default_step,
+    solve,
 };
 use beamplan::scene::Scene;
 use beamplan::space::Config;
