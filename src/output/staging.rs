@@ -519,9 +519,17 @@ enum Staged {
     Copy(PathBuf, OutputFile),
 }
 
-/// Opens a device for writing in place (never creating a file).
+/// Opens a device for writing in place: never creating a file, never truncating, and
+/// never making a terminal the process's controlling terminal.
 fn open_in_place(output: &OutputFile) -> std::io::Result<std::fs::File> {
-    std::fs::OpenOptions::new().write(true).open(&output.target)
+    let mut options = std::fs::OpenOptions::new();
+    options.write(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NOCTTY);
+    }
+    options.open(&output.target)
 }
 
 /// Outputs of one run, staged until [`Outputs::commit`]; dropping it uncommitted removes
