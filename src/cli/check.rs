@@ -11,7 +11,7 @@ use crate::space::Config;
 
 #[derive(Debug, Args)]
 pub struct CheckArgs {
-    /// The scene file (TOML, see docs/SCENES.md).
+    /// The scene file (TOML, see docs/SCENES.md; a regular file of at most 64 MiB).
     scene: PathBuf,
 }
 
@@ -41,6 +41,8 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, CliError> {
             }
         }
     }
+    out.flush()?;
+    drop(out);
     match invalid {
         None => Ok(ExitCode::SUCCESS),
         Some((end, q, why)) => Err(CliError::InvalidEnd {

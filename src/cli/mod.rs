@@ -32,18 +32,39 @@ pub enum CliError {
     /// A motion check that certifies, for a model that bounds no motion.
     #[error(transparent)]
     Uncertifiable(#[from] crate::planning::Uncertifiable),
-    /// Standard output or a file cannot be written.
-    #[error("cannot write the output: {0}")]
+    /// Standard output cannot be written (a reader that went away, a broken pipe, is not
+    /// a failure).
+    #[error("cannot write to standard output: {0}")]
     Output(#[from] std::io::Error),
+    /// Standard error cannot be written (the message cannot be shown either: exit 2).
+    #[error("cannot write to standard error: {0}")]
+    Stderr(std::io::Error),
     /// A flag's value that cannot be used.
     #[error("{0} {1}")]
     Flag(&'static str, crate::scene::BadValue),
     /// An output file that cannot be written (the earlier file is untouched).
     #[error("cannot write {}: {}; any earlier file there is untouched", .0.display(), .1)]
     Write(std::path::PathBuf, std::io::Error),
+    /// An output refused before any work: what stands at its path, or it names an input
+    /// or another output.
+    #[error(transparent)]
+    OutputPath(#[from] crate::output::OutputError),
+    /// An output that could not be written into place.
+    #[error(transparent)]
+    Commit(#[from] crate::output::CommitError),
     /// A path file that cannot be read or used.
     #[error("cannot use the path file {}: {}", .0.display(), .1)]
     PathFile(std::path::PathBuf, String),
+    /// A path file with a state that cannot be drawn (which motion, where along it).
+    #[error("cannot use the path file {}: {}", .0.display(), .1)]
+    PathFileRender(std::path::PathBuf, crate::output::svg::RenderError),
+    /// A scene whose start or goal cannot be drawn.
+    #[error("{}: {}", .0.display(), .1)]
+    SceneRender(std::path::PathBuf, crate::output::svg::RenderError),
+    /// A path file that is not read: missing, unreadable, not a regular file, or larger
+    /// than [`crate::scene::MAX_INPUT_BYTES`].
+    #[error("cannot use the path file {}: {}", .0.display(), .1)]
+    PathFileUnread(std::path::PathBuf, crate::scene::InputError),
     /// A recording that cannot be made or kept.
     #[error(transparent)]
     Recording(#[from] crate::output::recording::RecordingError),
@@ -91,7 +112,8 @@ enum Command {
     /// Benchmark planners on scenes over many seeds, rechecking every path (exit 0, or 1
     /// when a path fails its recheck).
     Bench(bench::BenchArgs),
-    /// Draw a scene, and a planned path, as an SVG picture.
+    /// Draw a scene, and a planned path, as an SVG picture (exit 0, 1 when the time limit
+    /// passes first, 2 bad input).
     Render(render::RenderArgs),
     /// Load a scene, describe it, and check its start and goal (exit 0 valid, 2 not).
     Check(check::CheckArgs),
@@ -134,23 +156,51 @@ pub const QUICK_START_RECORDING: &str = "beamplan-wall-gap.rrd";
 /// an earlier recording but never another kind of file.
 fn quick_start() -> Result<ExitCode, CliError> {
     let (name, text) = DEFAULT_SCENE;
-    let scene = crate::scene::Scene::parse(std::path::Path::new(name), text)?;
     let rrd = std::path::Path::new(QUICK_START_RECORDING);
-    if rrd.exists() && !crate::output::recording::is_recording(rrd) {
+    let args = plan::PlanArgs::quick_start(std::path::Path::new(name), rrd);
+    let outputs = args.outputs(&[])?;
+    if let Some(file) = &outputs.rrd
+        && file.replaces_a_file()
+        && !crate::output::recording::is_recording(file.target())
+    {
         return Err(CliError::WouldOverwrite(rrd.to_path_buf()));
     }
-    eprintln!(
+    let scene = crate::scene::Scene::parse(std::path::Path::new(name), text)?;
+    note(format_args!(
         "beamplan: planning the built-in scene {name} (see `beamplan --help` for the commands)"
-    );
-    plan::run_scene(
-        &scene,
-        &plan::PlanArgs::quick_start(std::path::Path::new(name), rrd),
-    )
+    ))?;
+    plan::run_scene(&scene, &args, outputs)
 }
 
-/// Writes an output file atomically (an earlier file there survives any failure).
-fn write_output(path: &std::path::Path, bytes: &[u8]) -> Result<(), CliError> {
-    crate::output::write_atomically(path, bytes).map_err(|e| CliError::Write(path.to_path_buf(), e))
+/// Writes `line` and a newline to standard output and flushes it: every failure is an
+/// error ([`CliError::Output`]), never a panic.
+fn say(line: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    writeln!(out, "{line}").and_then(|()| out.flush())?;
+    Ok(())
+}
+
+/// Writes `line` and a newline to standard error (notes and warnings): a failure is an
+/// error ([`CliError::Stderr`]), a reader that went away (a broken pipe) is not.
+fn note(line: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    use std::io::Write;
+    let mut err = std::io::stderr().lock();
+    match writeln!(err, "{line}").and_then(|()| err.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Stderr(e)),
+        _ => Ok(()),
+    }
+}
+
+/// The one output file of a command (`flag`, `path`), refused before any work as
+/// [`crate::output::prepare`] says, `inputs` being the command's input files.
+fn one_output(
+    flag: &'static str,
+    path: &std::path::Path,
+    inputs: &[(&'static str, &std::path::Path)],
+) -> Result<crate::output::OutputFile, CliError> {
+    let mut files = crate::output::prepare(&[(flag, path)], inputs)?;
+    Ok(files.remove(0))
 }
 
 /// What a command ended with: its exit status, and the error message it prints (if any).
@@ -201,6 +251,11 @@ where
             code: 0,
             message: None,
         },
+        // Standard error is where the message would go: exit 2 without one.
+        Err(CliError::Stderr(_)) => Ended {
+            code: EXIT_BAD_INPUT,
+            message: None,
+        },
         Err(error) => Ended {
             code: EXIT_BAD_INPUT,
             message: Some(format!("error: {error}")),
@@ -217,17 +272,34 @@ fn code_of(code: ExitCode) -> u8 {
     }
 }
 
+/// Prints what a command ended with (help and version on standard output, an error
+/// message on standard error); returns the exit status. A failed write is never a panic:
+/// help or version that cannot be written is exit 2 with a message on standard error
+/// (a broken pipe is not a failure), and a message that cannot be written leaves the
+/// status as it was (2, silently).
+pub fn deliver(ended: &Ended) -> u8 {
+    use std::io::Write;
+    let Some(message) = &ended.message else {
+        return ended.code;
+    };
+    if ended.code == 0 {
+        let mut out = std::io::stdout().lock();
+        match out.write_all(message.as_bytes()).and_then(|()| out.flush()) {
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                let _ = writeln!(std::io::stderr().lock(), "error: {}", CliError::Output(e));
+                EXIT_BAD_INPUT
+            }
+            _ => 0,
+        }
+    } else {
+        let mut err = std::io::stderr().lock();
+        let _ = writeln!(err, "{}", message.trim_end()).and_then(|()| err.flush());
+        ended.code
+    }
+}
+
 /// The program: runs the command line, prints the error message, exits with the status.
 pub fn main() -> ExitCode {
     crate::output::staging::install_signal_cleanup();
-    let ended = run(std::env::args_os());
-    if let Some(message) = &ended.message {
-        if ended.code == 0 {
-            print!("{message}");
-        } else {
-            eprint!("{}", message.trim_end());
-            eprintln!();
-        }
-    }
-    ExitCode::from(ended.code)
+    ExitCode::from(deliver(&run(std::env::args_os())))
 }
