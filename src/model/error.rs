@@ -1,5 +1,6 @@
 //! Why a shape could not be computed, for every model.
 
+use crate::num::Num;
 use thiserror::Error;
 
 /// Why a shape could not be computed. Every variant names the offending value and says
@@ -30,8 +31,9 @@ pub enum ShapeError {
     /// The curve touches itself, and the model forbids it.
     #[error(
         "the curve touches itself: its parts at arc lengths {first:.6} and {second:.6} come \
-         {distance:.6} apart, within twice the radius {radius}; choose end conditions that \
-         keep the loop open, or drop forbid_self_contact"
+         {distance:.6} apart, within twice the radius {}; choose end conditions that \
+         keep the loop open, or drop forbid_self_contact",
+        Num(*.radius)
     )]
     SelfContact {
         /// Arc length of the first part.
@@ -48,8 +50,9 @@ pub enum ShapeError {
     Chain(String),
     /// A robot's joint bends beyond its limit.
     #[error(
-        "the robot's joint {joint} bends {angle:.6} rad, beyond its limit of {limit} rad: \
-         choose a gentler deformation, more modules or a wider joint_limit"
+        "the robot's joint {joint} bends {angle:.6} rad, beyond its limit of {} rad: \
+         choose a gentler deformation, more modules or a wider joint_limit",
+        Num(*.limit)
     )]
     JointLimit {
         /// The joint (from the base).

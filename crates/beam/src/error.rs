@@ -1,5 +1,6 @@
 //! The one error type of the crate.
 
+use crate::num::Num;
 use thiserror::Error;
 
 /// Why a beam, a shape or a polyline energy could not be computed. Every variant names the
@@ -19,7 +20,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum BeamError {
     /// An input is NaN or infinite.
-    #[error("{name} = {value} is not a finite number: give a finite value")]
+    #[error("{name} = {} is not a finite number: give a finite value", Num(*.value))]
     NonFinite {
         /// Which input.
         name: &'static str,
@@ -27,12 +28,13 @@ pub enum BeamError {
         value: f64,
     },
     /// The object's length is zero or negative.
-    #[error("length = {0} must be greater than 0")]
+    #[error("length = {} must be greater than 0", Num(*.0))]
     NonPositiveLength(f64),
     /// The end tangent angle is not within a quarter turn of +x.
     #[error(
-        "phi = {phi} rad is out of range: beam models need |phi| < pi/2 (the free end's \
-         tangent may not turn back past the vertical); use a smaller |phi|"
+        "phi = {} rad is out of range: beam models need |phi| < pi/2 (the free end's \
+         tangent may not turn back past the vertical); use a smaller |phi|",
+        Num(*.phi)
     )]
     SlopeOutOfRange {
         /// The requested end angle (radians).
@@ -40,9 +42,10 @@ pub enum BeamError {
     },
     /// An inextensible object cannot reach the requested deflection.
     #[error(
-        "delta = {delta} is unreachable for an inextensible object of length {length}: the \
+        "delta = {} is unreachable for an inextensible object of length {}: the \
          free end can deflect at most |delta| < length; reduce |delta| or make the object \
-         extensible"
+         extensible",
+        Num(*.delta), Num(*.length)
     )]
     DeflectionUnreachable {
         /// The requested deflection.
@@ -64,8 +67,9 @@ pub enum BeamError {
     TooFewSamples(usize),
     /// The inextensible span solve did not converge (never observed).
     #[error(
-        "the span solve for delta = {delta}, phi = {phi} did not converge in {iterations} \
-         iterations (residual {residual:e}); please report this input"
+        "the span solve for delta = {}, phi = {} did not converge in {iterations} \
+         iterations (residual {residual:e}); please report this input",
+        Num(*.delta), Num(*.phi)
     )]
     SpanSolveFailed {
         /// The requested deflection.
@@ -88,13 +92,13 @@ pub enum BeamError {
     },
     /// A [`NullSpaceBeam`](crate::NullSpaceBeam)'s span is not a positive finite number
     /// between 1e-100 and 1e100.
-    #[error("span = {span} is out of range: give a finite span between 1e-100 and 1e100")]
+    #[error("span = {} is out of range: give a finite span between 1e-100 and 1e100", Num(*.span))]
     SpanOutOfRange {
         /// The requested span.
         span: f64,
     },
     /// A cubic [`NullSpaceBeam`](crate::NullSpaceBeam) with a null-space term.
-    #[error("lambda = {lambda} must be 0 for the cubic: it has no null-space term")]
+    #[error("lambda = {} must be 0 for the cubic: it has no null-space term", Num(*.lambda))]
     NullSpaceOfCubic {
         /// The requested amplitude.
         lambda: f64,

@@ -23,6 +23,8 @@
 //!   shape: points, derivatives, curvature, arc length, energies).
 //! * `null_space`: [`NullSpaceBeam`], the Koh-Liu family with its null-space term (the
 //!   analytic held beam's shape).
+//! * [`num`]: [`num::Num`], how every crate's messages print numbers (shortest round-trip
+//!   form, an exponent for very large and very small magnitudes).
 //! * `sampler`: [`ShapeSampler`] (fast uniform-x sampling from tables), [`Spacing`],
 //!   [`Shape::points`].
 //! * `polyline`: [`discrete_curvature_energy`] (the paper's Eq. 36).
@@ -47,6 +49,7 @@ mod error;
 mod graph;
 mod model;
 mod null_space;
+pub mod num;
 mod plane;
 mod polyline;
 pub mod quadrature;

@@ -1,5 +1,6 @@
 //! The crate's one error type.
 
+use beam::num::Num;
 use thiserror::Error;
 
 /// Most sample points a [`Sampler`](crate::Sampler) takes (2^24).
@@ -10,7 +11,7 @@ pub const MAX_SAMPLES: usize = 1 << 24;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ContactError {
     /// An input is NaN or infinite.
-    #[error("{name} = {value} is not a finite number: give a finite value")]
+    #[error("{name} = {} is not a finite number: give a finite value", Num(*.value))]
     NonFinite {
         /// Which input.
         name: &'static str,
@@ -18,7 +19,7 @@ pub enum ContactError {
         value: f64,
     },
     /// The object length (or surface radius) is zero or negative.
-    #[error("{name} = {value} must be greater than 0")]
+    #[error("{name} = {} must be greater than 0", Num(*.value))]
     NonPositive {
         /// Which input (`length` or `radius`).
         name: &'static str,
@@ -27,8 +28,9 @@ pub enum ContactError {
     },
     /// `|phi| >= pi/2`.
     #[error(
-        "phi = {phi} rad is out of range: the models are graphs over the local x axis and \
-         need |phi| < pi/2; use a smaller |phi|"
+        "phi = {} rad is out of range: the models are graphs over the local x axis and \
+         need |phi| < pi/2; use a smaller |phi|",
+        Num(*.phi)
     )]
     SlopeOutOfRange {
         /// The end angle given.
@@ -36,8 +38,9 @@ pub enum ContactError {
     },
     /// `|delta| >= length` for an inextensible object.
     #[error(
-        "delta = {delta} is unreachable for an inextensible object of length {length}: \
-         |delta| must be below the length; reduce |delta| or make the object extensible"
+        "delta = {} is unreachable for an inextensible object of length {}: \
+         |delta| must be below the length; reduce |delta| or make the object extensible",
+        Num(*.delta), Num(*.length)
     )]
     DeflectionUnreachable {
         /// The end deflection given.
@@ -56,8 +59,9 @@ pub enum ContactError {
     },
     /// A roller support outside the open interval `(0, L)`.
     #[error(
-        "support {index} at x = {x} is outside the span: supports need 0 < x < L = {span} \
-         in the local frame (x along the clamped tangent)"
+        "support {index} at x = {} is outside the span: supports need 0 < x < L = {} \
+         in the local frame (x along the clamped tangent)",
+        Num(*.x), Num(*.span)
     )]
     SupportOutsideSpan {
         /// Index in the sorted support list.
@@ -69,8 +73,9 @@ pub enum ContactError {
     },
     /// Two supports at the same x.
     #[error(
-        "two supports at the same x = {x}: a graph passes a vertical line once; give each \
-         support its own x (merge duplicates)"
+        "two supports at the same x = {}: a graph passes a vertical line once; give each \
+         support its own x (merge duplicates)",
+        Num(*.x)
     )]
     DuplicateSupport {
         /// The repeated x.
@@ -78,9 +83,10 @@ pub enum ContactError {
     },
     /// Two supports (or a support and an end) closer than the model resolves.
     #[error(
-        "support at x = {x} is {gap:e} from {neighbour} at x = {neighbour_x}: the model \
+        "support at x = {} is {gap:e} from {neighbour} at x = {}: the model \
          needs at least {min_gap:e} (relative {relative:e} of the span); move it away or \
-         drop it"
+         drop it",
+        Num(*.x), Num(*.neighbour_x)
     )]
     SupportsTooClose {
         /// The support's x.
@@ -132,10 +138,11 @@ pub enum ContactError {
     },
     /// Inextensible: no span keeps every support before the free end.
     #[error(
-        "no span L > {last_support} (the last support's x) gives arc length {length}: the \
+        "no span L > {} (the last support's x) gives arc length {}: the \
          curve through the supports is already longer than the object, so the solved span \
          would leave a support beyond the free end; shorten the supports' reach, change \
-         delta/phi, or make the object extensible"
+         delta/phi, or make the object extensible",
+        Num(*.last_support), Num(*.length)
     )]
     SpanUnreachable {
         /// The largest support x.
@@ -145,9 +152,10 @@ pub enum ContactError {
     },
     /// Inextensible on a surface: no span gives the object's arc length.
     #[error(
-        "no span gives arc length {length} with these end conditions on the surface (the \
+        "no span gives arc length {} with these end conditions on the surface (the \
          wrapped and free parts are longer than the object at every admissible span); \
-         change delta/phi, the surface, or make the object extensible"
+         change delta/phi, the surface, or make the object extensible",
+        Num(*.length)
     )]
     SurfaceSpanUnreachable {
         /// The object's arc length.
@@ -174,8 +182,9 @@ pub enum ContactError {
     },
     /// Surface contact: the free end lies inside the obstacle.
     #[error(
-        "the free end (L = {span}, delta = {delta}) is inside the surface's obstacle: with \
-         the obstacle {side}, the end must lie on the free side; flip the side or move the end"
+        "the free end (L = {}, delta = {}) is inside the surface's obstacle: with \
+         the obstacle {side}, the end must lie on the free side; flip the side or move the end",
+        Num(*.span), Num(*.delta)
     )]
     EndInsideObstacle {
         /// The span.
@@ -187,8 +196,9 @@ pub enum ContactError {
     },
     /// A forced tangent point outside the admissible range.
     #[error(
-        "contact point x_B = {x_b} is outside [0, {max_contact}]: it must leave a free \
-         span and, on a circle, a wrap angle below the maximum"
+        "contact point x_B = {} is outside [0, {}]: it must leave a free \
+         span and, on a circle, a wrap angle below the maximum",
+        Num(*.x_b), Num(*.max_contact)
     )]
     ContactOutOfRange {
         /// The x_B given.
@@ -198,9 +208,10 @@ pub enum ContactError {
     },
     /// Surface contact: no tangent point keeps the object on the free side.
     #[error(
-        "no tangent point B in [0, {max_contact}] keeps the object on the free side of the \
-         surface for delta = {delta}, tan(phi) = {slope}: the end conditions would press \
-         the object into the obstacle; change delta/phi or the surface"
+        "no tangent point B in [0, {}] keeps the object on the free side of the \
+         surface for delta = {}, tan(phi) = {}: the end conditions would press \
+         the object into the obstacle; change delta/phi or the surface",
+        Num(*.max_contact), Num(*.delta), Num(*.slope)
     )]
     NoFeasibleContact {
         /// Largest contact abscissa tried.
@@ -212,9 +223,10 @@ pub enum ContactError {
     },
     /// Peg contact: the peg's outline has no part between the ends of the span.
     #[error(
-        "the peg at local x = {x} (half-width {radius}) has no point between the ends of the span \
-         {span} (a contact must keep 2 % of the span from the clamp and the free end): move \
-         the peg or the object"
+        "the peg at local x = {} (half-width {}) has no point between the ends of the span \
+         {} (a contact must keep 2 % of the span from the clamp and the free end): move \
+         the peg or the object",
+        Num(*.x), Num(*.radius), Num(*.span)
     )]
     PegOutOfReach {
         /// The peg centre's local x.
@@ -237,8 +249,9 @@ pub enum ContactError {
     /// Peg contact: no point of the peg's circle in `[lo, hi]` has the curve through it
     /// tangent to the circle.
     #[error(
-        "no point of the peg's outline with local x in [{lo}, {hi}] has the curve through \
-         it tangent to the outline: the object cannot rest on it with these end conditions"
+        "no point of the peg's outline with local x in [{}, {}] has the curve through \
+         it tangent to the outline: the object cannot rest on it with these end conditions",
+        Num(*.lo), Num(*.hi)
     )]
     NoTangentPoint {
         /// Smallest contact abscissa tried.

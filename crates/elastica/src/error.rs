@@ -1,5 +1,6 @@
 //! The one error type of the crate.
 
+use beam::num::Num;
 use thiserror::Error;
 
 /// Why a shape, a bound or a closed form could not be computed. Every variant names the
@@ -7,7 +8,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ElasticaError {
     /// An input is NaN or infinite.
-    #[error("{name} = {value} is not a finite number: give a finite value")]
+    #[error("{name} = {} is not a finite number: give a finite value", Num(*.value))]
     NonFinite {
         /// Which input.
         name: &'static str,
@@ -15,7 +16,7 @@ pub enum ElasticaError {
         value: f64,
     },
     /// The rod's length is zero or negative.
-    #[error("length = {0} must be greater than 0")]
+    #[error("length = {} must be greater than 0", Num(*.0))]
     NonPositiveLength(f64),
     /// Lengths or loads so large (or small) that double precision cannot integrate them.
     #[error("{name} = {value:e} is out of the supported range: {accepted}")]
@@ -35,8 +36,9 @@ pub enum ElasticaError {
     TooManySamples(usize),
     /// The free end's lateral position cannot be reached by an inextensible rod.
     #[error(
-        "delta = {delta} is unreachable for a rod of length {length}: an inextensible rod \
-         clamped at the origin reaches only |delta| < length"
+        "delta = {} is unreachable for a rod of length {}: an inextensible rod \
+         clamped at the origin reaches only |delta| < length",
+        Num(*.delta), Num(*.length)
     )]
     DeflectionUnreachable {
         /// The requested lateral position.
@@ -46,8 +48,9 @@ pub enum ElasticaError {
     },
     /// The far end of a held rod is at or beyond the rod's reach.
     #[error(
-        "the far end (span {span}, delta {delta}) is {distance} from the clamp, not less than \
-         the length {length}: a held inextensible rod needs |(span, delta)| < length"
+        "the far end (span {}, delta {}) is {} from the clamp, not less than \
+         the length {}: a held inextensible rod needs |(span, delta)| < length",
+        Num(*.span), Num(*.delta), Num(*.distance), Num(*.length)
     )]
     HeldUnreachable {
         /// Requested span.
@@ -63,9 +66,10 @@ pub enum ElasticaError {
     /// no equilibrium on the branch continuous with the straight rod for these end
     /// conditions.
     #[error(
-        "no equilibrium on the branch continuous with the straight rod for delta = {delta}, \
-         phi = {phi}: the branch folds at {reached:.4} of the way along (delta, phi) from the \
-         straight rod (the end conditions are beyond the branch's fold); reduce |phi| or |delta|"
+        "no equilibrium on the branch continuous with the straight rod for delta = {}, \
+         phi = {}: the branch folds at {reached:.4} of the way along (delta, phi) from the \
+         straight rod (the end conditions are beyond the branch's fold); reduce |phi| or |delta|",
+        Num(*.delta), Num(*.phi)
     )]
     NoEquilibriumOnBranch {
         /// Requested lateral position.
@@ -100,12 +104,13 @@ pub enum ElasticaError {
     /// allows. Splitting the motion does not help (the jump stays); the motion is not
     /// continuous in this model.
     #[error(
-        "the solved held equilibrium changes branch between t = {from} and t = {to} of the \
+        "the solved held equilibrium changes branch between t = {} and t = {} of the \
          motion: a point of the rod moves {gap:e} between the two solves, more than the \
          {allowed:e} the motion's speed bound allows, so held() picks another equilibrium \
          (e.g. the opposite bulge) somewhere in between; the motion is not continuous in \
          this model and splitting it does not help: treat it as a jump (not certifiable), \
-         or plan around the poses where the solved branch switches"
+         or plan around the poses where the solved branch switches",
+        Num(*.from), Num(*.to)
     )]
     BranchChange {
         /// Start of the part of the motion (fraction `t`) where the branch changes.
@@ -118,7 +123,7 @@ pub enum ElasticaError {
         allowed: f64,
     },
     /// An argument outside the domain of a closed form or of an analytic beam.
-    #[error("{name} = {value} is outside the accepted domain: {accepted}")]
+    #[error("{name} = {} is outside the accepted domain: {accepted}", Num(*.value))]
     Domain {
         /// Which input.
         name: &'static str,

@@ -1,11 +1,13 @@
 //! Typed errors: each says what is wrong and what is accepted.
 
+use beam::num::Num;
+
 /// An invalid description of one of the curves ([`crate::CircularArc`],
 /// [`crate::Polyline`]; a [`crate::BeamCurve`]'s shape is checked by the `beam` crate).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CurveError {
     /// A parameter is NaN or infinite.
-    #[error("{name} is {value}: accepted values are finite")]
+    #[error("{name} is {}: accepted values are finite", Num(*.value))]
     NonFinite {
         /// Which parameter.
         name: &'static str,
@@ -13,7 +15,7 @@ pub enum CurveError {
         value: f64,
     },
     /// A length is zero or negative.
-    #[error("{name} is {value}: accepted values are > 0")]
+    #[error("{name} is {}: accepted values are > 0", Num(*.value))]
     NonPositive {
         /// Which parameter.
         name: &'static str,
@@ -21,7 +23,7 @@ pub enum CurveError {
         value: f64,
     },
     /// A size is too large or too small to compute with safely.
-    #[error("{name} is {value}: accepted magnitudes are {min:e} to {max:e}")]
+    #[error("{name} is {}: accepted magnitudes are {min:e} to {max:e}", Num(*.value))]
     OutOfScale {
         /// Which parameter.
         name: &'static str,
@@ -61,7 +63,7 @@ pub enum FitError {
         max: usize,
     },
     /// An input is NaN or infinite.
-    #[error("{name} is {value}: accepted values are finite")]
+    #[error("{name} is {}: accepted values are finite", Num(*.value))]
     NonFinite {
         /// Which input.
         name: &'static str,
@@ -69,7 +71,7 @@ pub enum FitError {
         value: f64,
     },
     /// The given module length is zero or negative.
-    #[error("module length {value}: accepted values are > 0")]
+    #[error("module length {}: accepted values are > 0", Num(*.value))]
     NonPositiveModuleLength {
         /// The rejected length.
         value: f64,
@@ -92,11 +94,11 @@ pub enum FitError {
     InvalidCurve(String),
     /// The chain is longer than the curve ahead of one of its joints.
     #[error(
-        "joint {joint} cannot be placed: no point of the curve after u = {from_u} lies at \
-         distance {module_length} from joint {} (the closest miss leaves the free end \
+        "joint {joint} cannot be placed: no point of the curve after u = {} lies at \
+         distance {} from joint {} (the closest miss leaves the free end \
          {gap:e} inside that circle); the chain of {modules} modules runs off the free end: \
          use a shorter module length, fewer modules, or Overrun::ExtendTangent",
-         joint - 1
+        Num(*.from_u), Num(*.module_length), joint - 1
     )]
     ChainOffCurve {
         /// Index of the joint that could not be placed (1..=N).
@@ -113,7 +115,8 @@ pub enum FitError {
     /// No module length puts joint N exactly on the free end.
     #[error(
         "no module length puts joint {modules} of {modules} on the free end: {reason} \
-         (the closest chain, l_m = {best_length}, ends {best_distance:e} from it)"
+         (the closest chain, l_m = {}, ends {best_distance:e} from it)",
+        Num(*.best_length)
     )]
     NoExactFit {
         /// Modules in the chain.
@@ -149,7 +152,7 @@ pub enum FitError {
         expected: usize,
     },
     /// A joint limit with min > max or a NaN bound.
-    #[error("joint limit [{min}, {max}]: accepted are min <= max, neither NaN")]
+    #[error("joint limit [{}, {}]: accepted are min <= max, neither NaN", Num(*.min), Num(*.max))]
     InvalidLimit {
         /// Lower bound.
         min: f64,
@@ -157,7 +160,7 @@ pub enum FitError {
         max: f64,
     },
     /// A module width that is negative or non-finite.
-    #[error("module width {width}: accepted values are finite and >= 0")]
+    #[error("module width {}: accepted values are finite and >= 0", Num(*.width))]
     InvalidWidth {
         /// The rejected width.
         width: f64,
