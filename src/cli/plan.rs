@@ -4,17 +4,13 @@ use std::process::ExitCode;
 use clap::Args;
 
 use super::CliError;
-use crate::model::ShapeModel;
-use crate::num::Num;
-use crate::output::path_file::{ObjectReport, PathFile, RobotReport, WaypointContact};
+use crate::output::path_file::PathFile;
 use crate::output::recording::{DEFAULT_VIEWER_URL, Destinations, PlanLog, Recording, how_to_open};
 use crate::output::{OutputFile, Outputs, Placement, prepare};
 use crate::planning::{
-    Algorithm, MotionCheck, ObjectiveKind, Outcome, PlanRequest, Planned, SearchObserver, Stop,
-    plan,
+    Algorithm, MotionCheck, ObjectiveKind, Outcome, PlanRequest, Planned, SearchObserver, plan,
 };
 use crate::scene::{BadValue, Scene};
-use crate::space::Config;
 
 #[derive(Debug, Args)]
 pub struct PlanArgs {
@@ -193,7 +189,7 @@ pub fn run_scene(
             scene.planner.resolution,
         );
     }
-    let report = path_file(scene, &request, &planned);
+    let report = PathFile::of(scene, &request, &planned);
     // A run that found no path (exit 1) has still produced its answer: its path file says
     // `solved: false` and why, as the contract's readers expect.
     let mut staged = Outputs::default();
@@ -234,75 +230,6 @@ pub(super) fn range_for(scene: &Scene, range: f64) -> Result<f64, CliError> {
         ));
     }
     Ok(range)
-}
-
-/// Why a run did not solve, in words.
-fn reason(outcome: &Outcome, time_limit: f64) -> Option<String> {
-    match outcome {
-        Outcome::Solved => None,
-        Outcome::Unsolved(Stop::Deadline) => Some(format!(
-            "no path within the time limit of {} s",
-            Num(time_limit)
-        )),
-        Outcome::Unsolved(Stop::Budget) => Some("no path within the iteration budget".into()),
-        Outcome::Uncertified(e) => Some(e.to_string()),
-        Outcome::InvalidStart(why) => Some(format!("the start is invalid: {why}")),
-        Outcome::InvalidGoal(why) => Some(format!("the goal is invalid: {why}")),
-    }
-}
-
-/// Per waypoint, the contact peg it rests on (`None` for an object that rests on none).
-fn waypoint_contacts(scene: &Scene, path: &[Config]) -> Option<Vec<Option<WaypointContact>>> {
-    scene.model.contacts(&scene.start)?;
-    let contact = |q: &Config| {
-        let c = scene.model.contacts(q)?.into_iter().next()?;
-        let p = crate::geometry::place(&c.point, q.x, q.y, q.theta.sin_cos());
-        Some(WaypointContact {
-            obstacle: c.obstacle,
-            point: [p.x, p.y],
-            reaction: c.reaction,
-        })
-    };
-    Some(path.iter().map(contact).collect())
-}
-
-fn path_file(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFile {
-    let stats = planned.plan.stats;
-    let solved = planned.solved();
-    PathFile {
-        scene: scene.name.clone(),
-        algorithm: request.algorithm.name().into(),
-        seed: request.seed,
-        solved,
-        time_s: stats.time_s,
-        object: Some(ObjectReport {
-            length: scene.object.length,
-            radius: scene.object.radius,
-            model: scene.object.model,
-            extensible: scene.object.extensible,
-            held: Some(scene.object.held.name().into()),
-            robot: scene.object.robot.map(|r| RobotReport {
-                modules: r.modules,
-                joint_limit: r.joint_limit,
-            }),
-        }),
-        waypoints: planned.path.iter().map(|q| scene.numbers(q)).collect(),
-        reason: reason(&planned.plan.outcome, request.time_limit),
-        motion_check: Some(planned.motion_check.name().into()),
-        certified_margin: planned.certified_margin.filter(|m| m.is_finite()),
-        repaired: planned.repaired,
-        cut_short: planned.cut_short,
-        time_limit_s: Some(request.time_limit),
-        post_s: planned.post_s,
-        iterations: stats.iterations,
-        states_checked: stats.states_checked,
-        motions_checked: stats.motions_checked,
-        graph_size: stats.graph_size,
-        path_length: solved.then_some(planned.length),
-        energy: solved.then_some(planned.energy),
-        raw_waypoints: planned.raw.iter().map(|q| scene.numbers(q)).collect(),
-        contacts: waypoint_contacts(scene, &planned.path),
-    }
 }
 
 /// Prints how the run ended; returns the exit status.

@@ -4,7 +4,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::ModelKind;
+use crate::model::{ModelKind, ShapeModel};
+use crate::num::Num;
+use crate::planning::{Outcome, PlanRequest, Planned, Stop};
+use crate::scene::Scene;
+use crate::space::Config;
 
 /// The object as the path file describes it.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -114,6 +118,78 @@ pub struct WaypointContact {
     /// The force the peg exerts on the object per unit EI, along the object's local +y
     /// (its sign says which side the peg is on).
     pub reaction: f64,
+}
+
+/// Why a run did not solve, in words.
+fn reason(outcome: &Outcome, time_limit: f64) -> Option<String> {
+    match outcome {
+        Outcome::Solved => None,
+        Outcome::Unsolved(Stop::Deadline) => Some(format!(
+            "no path within the time limit of {} s",
+            Num(time_limit)
+        )),
+        Outcome::Unsolved(Stop::Budget) => Some("no path within the iteration budget".into()),
+        Outcome::Uncertified(e) => Some(e.to_string()),
+        Outcome::InvalidStart(why) => Some(format!("the start is invalid: {why}")),
+        Outcome::InvalidGoal(why) => Some(format!("the goal is invalid: {why}")),
+    }
+}
+
+/// Per waypoint, the contact peg it rests on (`None` for an object that rests on none).
+fn waypoint_contacts(scene: &Scene, path: &[Config]) -> Option<Vec<Option<WaypointContact>>> {
+    scene.model.contacts(&scene.start)?;
+    let contact = |q: &Config| {
+        let c = scene.model.contacts(q)?.into_iter().next()?;
+        let p = crate::geometry::place(&c.point, q.x, q.y, q.theta.sin_cos());
+        Some(WaypointContact {
+            obstacle: c.obstacle,
+            point: [p.x, p.y],
+            reaction: c.reaction,
+        })
+    };
+    Some(path.iter().map(contact).collect())
+}
+
+impl PathFile {
+    /// The path file of `planned`, a run of `request` on `scene`.
+    pub fn of(scene: &Scene, request: &PlanRequest, planned: &Planned) -> PathFile {
+        let stats = planned.plan.stats;
+        let solved = planned.solved();
+        PathFile {
+            scene: scene.name.clone(),
+            algorithm: request.algorithm.name().into(),
+            seed: request.seed,
+            solved,
+            time_s: stats.time_s,
+            object: Some(ObjectReport {
+                length: scene.object.length,
+                radius: scene.object.radius,
+                model: scene.object.model,
+                extensible: scene.object.extensible,
+                held: Some(scene.object.held.name().into()),
+                robot: scene.object.robot.map(|r| RobotReport {
+                    modules: r.modules,
+                    joint_limit: r.joint_limit,
+                }),
+            }),
+            waypoints: planned.path.iter().map(|q| scene.numbers(q)).collect(),
+            reason: reason(&planned.plan.outcome, request.time_limit),
+            motion_check: Some(planned.motion_check.name().into()),
+            certified_margin: planned.certified_margin.filter(|m| m.is_finite()),
+            repaired: planned.repaired,
+            cut_short: planned.cut_short,
+            time_limit_s: Some(request.time_limit),
+            post_s: planned.post_s,
+            iterations: stats.iterations,
+            states_checked: stats.states_checked,
+            motions_checked: stats.motions_checked,
+            graph_size: stats.graph_size,
+            path_length: solved.then_some(planned.length),
+            energy: solved.then_some(planned.energy),
+            raw_waypoints: planned.raw.iter().map(|q| scene.numbers(q)).collect(),
+            contacts: waypoint_contacts(scene, &planned.path),
+        }
+    }
 }
 
 fn model_name<S: serde::Serializer>(model: &ModelKind, s: S) -> Result<S::Ok, S::Error> {
