@@ -73,6 +73,16 @@ impl ModelKind {
             ModelKind::Elastica => "elastica",
         }
     }
+
+    /// The analytic beam this curve model is, if it is one (supports and surfaces are
+    /// modelled for those).
+    pub fn beam(self) -> Option<BeamModel> {
+        match self {
+            ModelKind::KohLiu => Some(BeamModel::KohLiu),
+            ModelKind::Cubic => Some(BeamModel::Cubic),
+            ModelKind::Elastica => None,
+        }
+    }
 }
 
 impl fmt::Display for ModelKind {

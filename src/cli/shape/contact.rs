@@ -7,10 +7,9 @@ use serde::Serialize;
 use super::{LoadReport, ShapeArgs, ShapeReport};
 use crate::cli::CliError;
 use crate::geometry::Point;
+use crate::model::Equilibrium;
 use crate::model::supports::{ContactError, ObstacleSide, Surface, on_supports, on_surface};
-use crate::model::{Equilibrium, ModelKind};
 use crate::num::Num;
-use beam::BeamModel;
 
 /// One support's contact state in the JSON.
 #[derive(Serialize)]
@@ -101,15 +100,11 @@ fn surface(text: &str) -> Result<Surface, CliError> {
 /// The report of a shape in contact (`args.support` or `args.surface` given).
 pub fn report(args: &ShapeArgs) -> Result<ShapeReport, CliError> {
     let model_flags = format!("--model {}", args.model);
-    let beam = match args.model {
-        ModelKind::KohLiu => BeamModel::KohLiu,
-        ModelKind::Cubic => BeamModel::Cubic,
-        ModelKind::Elastica => {
-            return Err(CliError::Flags(
-                model_flags,
-                "contacts are modelled for the beams: use --model koh-liu or cubic".into(),
-            ));
-        }
+    let Some(beam) = args.model.beam() else {
+        return Err(CliError::Flags(
+            model_flags,
+            "contacts are modelled for the beams: use --model koh-liu or cubic".into(),
+        ));
     };
     if args.uniform_arc_length {
         return Err(CliError::Flags(
