@@ -8,7 +8,7 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use crate::error::{ElasticaError, check_length, check_samples, finite};
 use crate::free_end::{self, end_state};
 use crate::held_seed::{HeldBranch, seed_wrench};
-use crate::newton::{self, FINAL_TOLERANCE, Shooting, Solution};
+use crate::newton::{self, FINAL_TOLERANCE, STEP_TOLERANCE, Shooting, Solution};
 use crate::shape::{Elastica, Variant};
 use crate::stability::DetScan;
 use crate::taylor::{self, DK, DT, DX, DY, Observer, Recorder, StepData, T, Tee, X, Y};
@@ -209,7 +209,39 @@ pub enum HeldSeed {
     /// Continuation in the span from the free-end elastica with the same `(delta, phi)`
     /// (whose span is free).
     FreeEndContinuation,
+    /// A chosen branch ([`HeldBranch::Upper`], [`HeldBranch::Lower`]) at a span below
+    /// [`BRANCH_FOLLOW_BELOW`] of the length: continuation in the span, at the requested
+    /// `(delta, phi)`, from the branch's own solve (Newton from its analytic seed) at half
+    /// the length, or where that is not a stable equilibrium, at
+    /// [`BRANCH_FOLLOW_BELOW`].
+    SpanContinuation,
 }
+
+/// The span (as a share of the length) below which a chosen branch
+/// ([`HeldBranch::Upper`], [`HeldBranch::Lower`]) is followed by continuation in the span
+/// ([`HeldSeed::SpanContinuation`]) instead of Newton from its analytic seed. Below about
+/// 0.22 of the length (`delta = phi = 0`) Newton from the seed fails or lands on other
+/// equilibria (unstable figure-eights, the other bulge), although the bulge it follows at
+/// larger spans stays stable down to where the rod touches itself (0.1513 of the length
+/// for `delta = phi = 0`; crates/elastica/NOTES.md, section 11).
+pub const BRANCH_FOLLOW_BELOW: f64 = 0.25;
+
+/// Reference spans (shares of the length) of that continuation, tried in order: the first
+/// where Newton from the branch's analytic seed converges to an equilibrium that passes
+/// the stability screen starts it. Half the length first: the seed is reliable there
+/// (and the continuation from it stays on the bulge that Newton from the seed finds at
+/// the larger spans); then [`BRANCH_FOLLOW_BELOW`] itself (the solve `held_on` returns
+/// there), where the first is not stable or not reachable.
+const REFERENCE_SPANS: [f64; 2] = [0.5, BRANCH_FOLLOW_BELOW];
+
+/// Largest step of that continuation in the span (unit rod): from half the length, 3 or
+/// 4 steps.
+const SPAN_STEP: f64 = 0.125;
+/// Corrections below this (relative to the wrench) never count as a jump: rounding and
+/// the integration's truncation, for steps too short to resolve.
+const JUMP_FLOOR: f64 = 1e-6;
+/// Refinements of a continuation step before it gives up (a fold, or no convergence).
+const MAX_REFINE: u64 = 64;
 
 /// Checks the held inputs; returns the unit-rod target `(span, delta, phi) / length`.
 fn check(
@@ -373,13 +405,30 @@ pub fn held_checked(
 /// [`held_checked`] seeded from the analytic held beam's member `branch` instead of the
 /// lower-energy one ([`HeldBranch::Upper`] follows one bulge continuously across
 /// `phi = 0`, where the lower-energy choice switches bulges). For [`HeldBranch::Upper`]
-/// and [`HeldBranch::Lower`] only Newton from that member's wrench is tried (no
-/// continuation fallbacks, which land on whichever equilibrium they reach): where it
-/// does not converge, or the analytic beam does not exist, the pose is an error
+/// and [`HeldBranch::Lower`] the fallbacks of [`held`] are not tried (they land on
+/// whichever equilibrium they reach): at spans from [`BRANCH_FOLLOW_BELOW`] of the length
+/// up, only Newton from that member's wrench; below it (`0 < span <
+/// BRANCH_FOLLOW_BELOW * length`), where Newton from the seed is erratic, continuation
+/// in the span at the requested `(delta, phi)` from the branch's own solve at half the
+/// length (else at [`BRANCH_FOLLOW_BELOW`]), which follows the same bulge continuously
+/// down to where it folds ([`HeldSeed::SpanContinuation`]; between parallel grippers it
+/// stays stable through the span where the rod touches itself, 0.1513 of the length,
+/// and beyond: self-contact is the caller's to check). Where that does not converge, or
+/// the analytic beam does not exist, the pose is an error
 /// ([`ElasticaError::NotConverged`] or [`ElasticaError::NoAnalyticHeld`]).
 ///
 /// # Errors
 /// As [`held`].
+///
+/// # Example
+/// ```
+/// use elastica::{HeldBranch, HeldSeed, held_on};
+/// // Parallel grippers 0.2 apart: the upper bulge, a loop whose neck is still open.
+/// let (e, seed, stable) = held_on(1.0, 0.2, 0.0, 0.0, 64, HeldBranch::Upper).unwrap();
+/// assert_eq!(seed, HeldSeed::SpanContinuation);
+/// assert!(stable && e.stability().unwrap().is_stable());
+/// assert!(e.points().iter().all(|p| p.y > -1e-9));
+/// ```
 pub fn held_on(
     length: f64,
     span: f64,
@@ -389,6 +438,9 @@ pub fn held_on(
     branch: HeldBranch,
 ) -> Result<(Elastica, HeldSeed, bool), ElasticaError> {
     let (length, target) = check(length, span, delta, phi, samples)?;
+    if branch != HeldBranch::LeastEnergy && target[0] > 0.0 && target[0] < BRANCH_FOLLOW_BELOW {
+        return follow_branch(length, (span, delta, phi), samples, &target, branch);
+    }
     let mut first: Option<(Elastica, HeldSeed, bool)> = None;
     let seed = match (branch, seed_wrench(length, span, delta, phi, branch)) {
         (_, Ok(a0)) => Some(a0),
@@ -437,12 +489,7 @@ pub fn held_on(
         };
         let Some(sol) = solved else { continue };
         let shape = finish(length, span, delta, phi, samples, sol, rec);
-        let stable = match shot.stable.get() {
-            Some(verdict) => verdict,
-            None => shape
-                .stability_with::<NEWTON_VAR_ORDER>(taylor::COARSE_TOLERANCE)
-                .is_ok_and(|s| s.is_stable()),
-        };
+        let stable = screened(&shot, &shape);
         if stable {
             return Ok((shape, strategy, true));
         }
@@ -457,6 +504,160 @@ pub fn held_on(
         residual: f64::INFINITY,
         iterations: 0,
     })
+}
+
+/// The stability screen's verdict for `shape`, just solved with `shot`: the scan of its
+/// last Jacobian shot, or a coarse conjugate-point test when that shot did not scan.
+fn screened(shot: &HeldShot, shape: &Elastica) -> bool {
+    match shot.stable.get() {
+        Some(verdict) => verdict,
+        None => shape
+            .stability_with::<NEWTON_VAR_ORDER>(taylor::COARSE_TOLERANCE)
+            .is_ok_and(|s| s.is_stable()),
+    }
+}
+
+/// A chosen branch at a span below [`BRANCH_FOLLOW_BELOW`] ([`HeldSeed::SpanContinuation`]):
+/// the branch's own solve at the first reference span ([`REFERENCE_SPANS`]) that is
+/// reachable and screened stable, followed in the span (at the requested `(delta, phi)`)
+/// down to the requested one by [`follow_span`].
+fn follow_branch(
+    length: f64,
+    (span, delta, phi): (f64, f64, f64),
+    samples: usize,
+    target: &Vector3<f64>,
+    branch: HeldBranch,
+) -> Result<(Elastica, HeldSeed, bool), ElasticaError> {
+    let fail = |problem| ElasticaError::NotConverged {
+        problem,
+        residual: f64::INFINITY,
+        iterations: 0,
+    };
+    for share in REFERENCE_SPANS {
+        // The pose `held_on` solves at that span, the same way.
+        let reference_span = share * length;
+        if reference_span.hypot(delta) >= length {
+            continue;
+        }
+        let Ok(a0) = seed_wrench(length, reference_span, delta, phi, branch) else {
+            continue;
+        };
+        let reference = Vector3::new(reference_span / length, target[1], target[2]);
+        let shot = HeldShot::default();
+        let mut rec = Recorder::default();
+        let Ok(start) = newton::correct(
+            &shot,
+            &reference,
+            Vector3::from(a0),
+            FINAL_TOLERANCE,
+            &mut rec,
+            true,
+        ) else {
+            continue;
+        };
+        let stable = shot.stable.get().unwrap_or_else(|| {
+            let steps = std::mem::take(&mut rec.steps);
+            let shape = finish(
+                length,
+                reference_span,
+                delta,
+                phi,
+                2,
+                start,
+                Recorder { steps },
+            );
+            screened(&shot, &shape)
+        });
+        if !stable {
+            continue;
+        }
+        let Some(sol) = follow_span(&shot, start, reference[0], target, &mut rec) else {
+            return Err(fail(
+                "held elastica on the chosen branch (continuation in the span from its \
+                 reference span: a fold, or no convergence)",
+            ));
+        };
+        let shape = finish(length, span, delta, phi, samples, sol, rec);
+        let stable = screened(&shot, &shape);
+        return Ok((shape, HeldSeed::SpanContinuation, stable));
+    }
+    Err(fail(
+        "held elastica on the chosen branch (no stable solve from its analytic seed at the \
+         reference spans of the span continuation)",
+    ))
+}
+
+/// Continuation in the span (component 0 of `target`) from the equilibrium `start` at
+/// span `from` to `target` (the same `delta`, `phi`; unit rod): `n = ceil(|target - from|
+/// / SPAN_STEP)` equal steps, each a second-order predictor (the tangent `J^-1 e_span`
+/// and its change since the previous point) and an undamped Newton corrector (tolerance
+/// 1e-6, the last 1e-12). A failed step is halved (at most [`MAX_REFINE`] times finer
+/// than the first), an easy one (at most 3 shots) doubles back. A point whose Jacobian
+/// determinant has another sign than at the start lies past a fold, and a corrector that
+/// moved farther than the predictor has jumped to another equilibrium: both count as
+/// failures. Deterministic: the steps depend only on `from`, `target` and what the
+/// correctors do.
+fn follow_span(
+    shot: &HeldShot,
+    start: Solution<3>,
+    from: f64,
+    target: &Vector3<f64>,
+    rec: &mut Recorder,
+) -> Option<Solution<3>> {
+    let sign = newton::det(&start.jacobian).signum();
+    let distance = target[0] - from;
+    let steps = (distance.abs() / SPAN_STEP).ceil().max(1.0) as u64;
+    // The position is k / n of the way (exactly: refining doubles both).
+    let (mut k, mut n) = (0u64, steps);
+    let mut current = start;
+    let mut at = from;
+    // The previous point's du/dspan and the step from it.
+    let mut previous: Option<(Vector3<f64>, f64)> = None;
+    loop {
+        let last = k + 1 == n;
+        let next = if last {
+            target[0]
+        } else {
+            from + distance * ((k + 1) as f64 / n as f64)
+        };
+        let rate = newton::solve(&current.jacobian, &Vector3::new(1.0, 0.0, 0.0))?;
+        let h = next - at;
+        let tangent = match previous {
+            Some((rate0, h0)) => rate * h + (rate - rate0) * (0.5 * h * h / h0),
+            None => rate * h,
+        };
+        let predicted = current.u + tangent;
+        let tolerance = if last {
+            FINAL_TOLERANCE
+        } else {
+            STEP_TOLERANCE
+        };
+        let floor = JUMP_FLOOR * (1.0 + current.u.amax());
+        let goal = Vector3::new(next, target[1], target[2]);
+        match newton::correct(shot, &goal, predicted, tolerance, rec, false) {
+            Ok(solution)
+                if newton::det(&solution.jacobian).signum() == sign
+                    && (solution.u - predicted).amax() <= tangent.amax().max(floor) =>
+            {
+                if last {
+                    return Some(solution);
+                }
+                k += 1;
+                previous = Some((rate, h));
+                at = next;
+                current = solution;
+                if solution.iterations <= 3 && n > steps && k % 2 == 0 {
+                    (k, n) = (k / 2, n / 2);
+                }
+            }
+            _ => {
+                if n >= MAX_REFINE * steps {
+                    return None;
+                }
+                (k, n) = (2 * k, 2 * n);
+            }
+        }
+    }
 }
 
 /// Continuation from the equilibrium `u` (exact for the pose it produces) to `target`.

@@ -48,8 +48,10 @@ pub enum HeldBranch {
     /// The larger root: the member bulging to `+y` of the other. Both roots move
     /// continuously with the pose while they exist, so the solved shape does not switch
     /// bulges across `phi = 0` (it may become unstable instead, where it would snap).
+    /// Below [`crate::BRANCH_FOLLOW_BELOW`] of the length the bulge is followed by
+    /// continuation in the span instead ([`crate::held_on`]).
     Upper,
-    /// The smaller root: the member bulging to `-y`.
+    /// The smaller root: the member bulging to `-y` (the mirror image of `Upper`).
     Lower,
 }
 

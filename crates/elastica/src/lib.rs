@@ -33,7 +33,8 @@ pub use discrete::{DiscreteCurve, DiscreteEnds, discrete_refinement};
 pub use error::ElasticaError;
 pub use free_end::{free_end, free_end_from_loads};
 pub use held::{
-    HeldSeed, analytic_held_seed, from_wrench, held, held_checked, held_from_seed, held_on,
+    BRANCH_FOLLOW_BELOW, HeldSeed, analytic_held_seed, from_wrench, held, held_checked,
+    held_from_seed, held_on,
 };
 pub use held_seed::{HeldBranch, analytic_held};
 pub use loads::{Loads, cubic_loads};

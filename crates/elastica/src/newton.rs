@@ -9,7 +9,7 @@ use crate::taylor::Recorder;
 /// Final tolerance on the end conditions (dimensionless, max norm).
 pub(crate) const FINAL_TOLERANCE: f64 = 1e-12;
 /// Tolerance at intermediate continuation points.
-const STEP_TOLERANCE: f64 = 1e-6;
+pub(crate) const STEP_TOLERANCE: f64 = 1e-6;
 /// Largest accepted ratio of successive Newton corrections.
 const CONTRACTION: f64 = 0.5;
 const MAX_ITERATIONS: usize = 16;
