@@ -439,3 +439,31 @@ fn upper_branch_seeded_newton_on_planner_like_poses() {
     assert_eq!(analytic + failed, n);
     assert_eq!(stable, analytic);
 }
+
+/// Below `BRANCH_FOLLOW_BELOW` (the continuation in the span, issue 25) the upper branch
+/// is one branch for the motion bound too: motions of the tight bulge between parallel
+/// grippers, across the boundary of the continuation and down to near self-contact, are
+/// bounded (split where refused), with no branch change, and never below the dense
+/// measurement.
+#[test]
+fn the_followed_upper_branch_is_bounded_without_branch_changes() {
+    let motions = [
+        ((0.27, 0.0, 0.0), (0.23, 0.0, 0.0)),
+        ((0.2, 0.0, -0.05), (0.2, 0.0, 0.05)),
+        ((0.2, -0.02, 0.0), (0.2, 0.02, 0.0)),
+        ((0.18, 0.01, -0.02), (0.16, -0.01, 0.03)),
+    ];
+    for (a, b) in motions {
+        let mut out = Vec::new();
+        pieces(1.0, (a, b), HeldBranch::Upper, 0, &mut out)
+            .unwrap_or_else(|(p, q, e)| panic!("{p:?} -> {q:?}: {e}"));
+        for (p, q, speed, _) in out {
+            let m = measured(1.0, p, q, HeldBranch::Upper).unwrap();
+            assert!(
+                speed >= m.speed,
+                "{p:?} -> {q:?}: bound {speed} < measured {}",
+                m.speed
+            );
+        }
+    }
+}
