@@ -334,3 +334,62 @@ fn same_seed_same_held_path_for_every_planner() {
         assert!(a.path.iter().all(|q| q.span > 0.0));
     }
 }
+
+/// Issue 25, item 7, in the model: between parallel grippers the default branch's bulge
+/// has a shape at every span down to where it touches itself (0.1513 of the length,
+/// `crates/elastica/tests/held_and_stability.rs`), none of them touching with
+/// `forbid_self_contact`; below it the rod's strands cross, which `forbid_self_contact`
+/// rejects, and no state is ever unstable (an unstable figure-eight).
+#[test]
+fn the_default_branch_holds_the_stable_bulge_down_to_self_contact_in_the_model() {
+    let model = HeldModel::new(1.0, 64).unwrap();
+    let exact = model.forbid_self_contact(0.0);
+    let touches = |model: &HeldModel, span: f64| match model
+        .sample_into(&pose(span, 0.0, 0.0), &mut Vec::new())
+    {
+        Ok(_) => false,
+        Err(ShapeError::SelfContact { .. }) => true,
+        Err(e) => panic!("span {span}: {e}"),
+    };
+    for k in 0..=19 {
+        let span = 0.25 - 0.005 * k as f64;
+        let rod = model.solve(&pose(span, 0.0, 0.0)).unwrap();
+        assert!(rod.points().iter().all(|p| p.y > -1e-9), "span {span}");
+        assert!(!touches(&exact, span), "span {span}");
+    }
+    let mut crossed = 0;
+    for span in [0.15, 0.14, 0.12, 0.1, 0.08, 0.05, 0.02] {
+        match model.solve(&pose(span, 0.0, 0.0)) {
+            Ok(_) => {
+                assert!(touches(&exact, span), "span {span}");
+                crossed += 1;
+            }
+            Err(e) => assert!(
+                !matches!(e, ShapeError::Unstable { .. }),
+                "span {span}: {e}"
+            ),
+        }
+    }
+    assert!(crossed > 0);
+    // Where the model's test (64 points, contact within twice the chord gap) starts to
+    // see contact, and where a cable of radius 0.01 (the shipped scenes') does.
+    let threshold = |model: &HeldModel| {
+        let (mut lo, mut hi) = (0.14, 0.25);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            if touches(model, mid) {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        hi
+    };
+    let (zero, thick) = (
+        threshold(&exact),
+        threshold(&model.forbid_self_contact(0.01)),
+    );
+    eprintln!("self-contact seen below span {zero:.5} (radius 0), {thick:.5} (radius 0.01)");
+    assert!((0.1513..0.1545).contains(&zero), "{zero}");
+    assert!(thick > zero);
+}

@@ -1,10 +1,15 @@
 //! An object held at both ends (two grippers) as a [`ShapeModel`]: the held elastica
 //! (`crates/elastica`), clamped at the origin along +x with its far end held at
 //! `(span, delta)` with tangent angle `phi`, the arc length fixed. Its shape is the
-//! equilibrium `elastica::held` returns (Newton from the analytic held beam's wrench,
-//! with continuation fallbacks), and only stable equilibria have a shape: an unstable
-//! one is not where a held cable rests ([`ShapeError::Unstable`]). Optionally a curve that
-//! touches itself has none either ([`ShapeError::SelfContact`]).
+//! equilibrium `elastica::held_on` returns on the model's branch (the default, upper:
+//! Newton from the analytic held beam's member bulging to +y, and below a quarter of the
+//! length continuation in the span along the same bulge, which between parallel grippers
+//! stays stable down to where the rod touches itself, 0.1513 of the length; least-energy:
+//! the lower-energy member, with continuation fallbacks), and only stable equilibria have
+//! a shape: an unstable one is not where a held cable rests ([`ShapeError::Unstable`]).
+//! Optionally a curve that touches itself has none either ([`ShapeError::SelfContact`]):
+//! the solver does not know about contact, and below that span returns the bulge with
+//! its strands crossed.
 //!
 //! The solve is a function of the end pose, but not a continuous one everywhere: a pose
 //! can have two stable equilibria (a cable bulging up or down between parallel grippers),
@@ -75,7 +80,8 @@ impl HeldModel {
     }
 
     /// The same model, seeding each solve from the analytic held beam's member `branch`
-    /// (the default, [`elastica::HeldBranch::Upper`], follows one bulge continuously;
+    /// (the default, [`elastica::HeldBranch::Upper`], follows one bulge continuously,
+    /// below [`elastica::BRANCH_FOLLOW_BELOW`] of the length by continuation in the span;
     /// [`elastica::HeldBranch::LeastEnergy`] takes the lower-energy bulge, which switches
     /// sides at `phi = 0`).
     pub fn on_branch(self, branch: elastica::HeldBranch) -> HeldModel {
