@@ -154,6 +154,28 @@ fn main() {
         &pose_shapes,
         |e| e.stability().map(|_| ()),
     );
+    // Parallel-ish grippers close together (issue 25): below 0.25 L the upper branch is
+    // followed by continuation in the span. Its own generator, so that the other sets
+    // stay as they were.
+    let mut tight_rng = Rng(25);
+    let tight: Vec<_> = (0..500)
+        .map(|_| {
+            (
+                tight_rng.range(0.16, 0.25),
+                tight_rng.range(-0.1, 0.1),
+                tight_rng.range(-0.2, 0.2),
+            )
+        })
+        .collect();
+    time(
+        "held_on(Upper), poses span .16-.25, |delta|<.1, |phi|<.2",
+        &tight,
+        |&(x, y, p)| match held_on(1.0, x, y, p, 64, HeldBranch::Upper) {
+            Ok((_, _, true)) => Ok(()),
+            Ok(_) => Err(()),
+            Err(_) => Err(()),
+        },
+    );
     for (name, set) in [
         ("planner-like poses", &poses),
         ("random-wrench set", &wrench_set),
