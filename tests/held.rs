@@ -197,7 +197,13 @@ fn unreachable_unstable_and_self_touching_states_are_invalid_with_the_reason() {
     );
     // Poses where the solver finds only unstable equilibria: the far ends of equilibria
     // of a grid of base wrenches (every wrench is an equilibrium of the pose it ends at),
-    // checked until some come back unstable.
+    // checked until some come back unstable. On least-energy, whose fallbacks land on
+    // whatever equilibrium they reach: the two this grid finds (span 0.061) were unstable
+    // on the upper branch too until it followed its bulge below a quarter of the length
+    // (issue 25); there it is now stable.
+    let least_energy =
+        held_scene(&format!("{HELD_OBJECT}\nbranch = \"least-energy\""), QUERY).unwrap();
+    let mut checker = least_energy.state_checker();
     let (mut unstable, mut tried) = (0, 0);
     'grid: for a1 in [-8.0, -3.0, 0.0, 3.0, 8.0] {
         for a2 in [-50.0, -20.0, 20.0, 50.0] {
